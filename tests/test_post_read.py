@@ -23,6 +23,7 @@ OUTPUT = {"abb": ("SetDO do1, 1;", "Foo;"), "kuka": ("$OUT[1] = TRUE", "FOO = 1"
 CALL = {"fanuc": "CALL {} ;", "yaskawa": "CALL JOB:{}", "staubli": "call {}()", "mitsubishi": 'CallP "{}"',
         "kawasaki": "CALL {}", "gcode": "o<{}> call"}
 
+
 def _program() -> Program:
     cfg = dict(CONFIG) | FLAGS
 

@@ -194,12 +194,14 @@ class Namer:
 
     def next(self, prefix: str) -> str:
         """The first free ``<prefix><k>`` after the last one this namer gave for ``prefix``; now taken."""
-        k = self.counters.get(prefix, 0) + 1
-        while self._key(f"{prefix}{k}") in self.used:
+        k, used, ci = self.counters.get(prefix, 0) + 1, self.used, self.ci
+        s = f"{prefix}{k}"
+        while (s.lower() if ci else s) in used:
             k += 1
+            s = f"{prefix}{k}"
         self.counters[prefix] = k
-        self.used.add(self._key(f"{prefix}{k}"))
-        return f"{prefix}{k}"
+        used.add(s.lower() if ci else s)
+        return s
 
     def legal(self, name: str, what: str, *, prefix: str = "x", key: Any = None) -> str:
         """The legal, unique identifier for ``name``.

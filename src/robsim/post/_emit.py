@@ -104,20 +104,24 @@ class Emitter:
     def walk(self, instrs: Sequence[Any]) -> list[str]:
         """The statements of ``instrs``: per-instruction methods called in order (see the module docstring)."""
         self.lines = []
-        self.modal = {}
+        self.modal = modal = {}
         self.moving = False
         self.begin(instrs)
+        # bound once: the walk runs once per point of a program
+        before = self.before if self.SYNC_BEFORE or type(self).before is not Emitter.before else None
+        move, keys = self.move, self.MODAL
         m = 0
         for ins in instrs:
             cls = type(ins)
-            self.before(ins)
+            if before is not None:
+                before(ins)
             if cls is MoveL or cls is MoveJ or cls is MoveC:
-                for key in self.MODAL:
+                for key in keys:
                     value = getattr(ins, key)
-                    if self.modal.get(key, _UNSET) != value:
-                        self.modal[key] = value
+                    if modal.get(key, _UNSET) != value:
+                        modal[key] = value
                         getattr(self, key)(ins)
-                self.move(ins, m)
+                move(ins, m)
                 self.moving = True
                 m += 1
             else:

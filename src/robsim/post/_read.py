@@ -6,7 +6,8 @@ its **code** (which statements make which routine, which routine is the main one
 keyword). This module holds what the languages have in common for those steps: numbers read in
 bulk with one clear error, one object per distinct value (moves share their Speed, Zone and Target
 objects, as the program builder makes them), the main routine as the one no other routine calls,
-and the error for a statement outside the subset RobSim writes.
+the tool a program sets piece by piece, and the errors for a statement outside the subset RobSim
+writes and for a call of a routine no file defines, which name the file and the line.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from robsim.program import Tool
 __all__ = ["memo", "floats", "roots", "not_read", "unknown_routine", "ToolSetting"]
 
 T = TypeVar("T")
+
 
 def memo(table: dict[Any, T], key: Hashable, make: Callable[[], T]) -> T:
     """``table[key]``, made by ``make()`` the first time: one object per distinct value."""

@@ -149,8 +149,7 @@ class _Writer(Emitter):
     def begin(self, instrs: Any) -> None:
         """Every move's G-code lines (a tilted arc has several), motion words formatted in bulk."""
         mt = pg.move_table(instrs, 6)
-        entries = self._entries(instrs, mt)
-        moves = [e for es in entries for e in es]
+        moves, counts = self._entries(instrs, mt)
         lines_mv: list[str] = []
         if moves:
             Xb = np.array([e[1] for e in moves])
@@ -169,8 +168,11 @@ class _Writer(Emitter):
             lines_mv = table(Str(g), " X", Num(V[:, 0], 3), " Y", Num(V[:, 1], 3), " Z", Num(V[:, 2], 3),
                              " A", Num(V[:, 3], 4), " B", Num(V[:, 4], 4), " C", Num(V[:, 5], 4), Str(ex),
                              Str(fcol), " (S", Int(st[:, 0]), " T", Int(st[:, 1]), ")\n").split("\n")
-        it = iter(lines_mv)
-        self.mv = [[next(it) for _ in es] for es in entries]
+        # per move its line, or the lines of a tilted arc
+        self.mv: list[Any] = lines_mv
+        if len(counts) != len(moves):
+            it = iter(lines_mv)
+            self.mv = [next(it) if n == 1 else [next(it) for _ in range(n)] for n in counts]
         self.g0 = any(e[0] == "G0" for e in moves)
 
     def _base_poses(self, mt: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -226,16 +228,20 @@ class _Writer(Emitter):
         return {int(r): (C[k], U[k], planar[k], int(ax[k]), SEG[seg_start[k]: seg_start[k + 1]])
                 for k, r in enumerate(circ.tolist())}
 
-    def _entries(self, instrs: Any, mt: Any) -> list[list[tuple[str, np.ndarray, Any, Any, str]]]:
-        """Per move its lines as (G words, pose in the base, target, move, arc words)."""
+    def _entries(self, instrs: Any, mt: Any) -> tuple[list[tuple[str, np.ndarray, Any, Any, str]], list[int]]:
+        """Every line of the moves as (G words, pose in the base, target, move, arc words), and how many
+        lines each move has."""
         Xb, X_BO = self._base_poses(mt) if len(mt.kind) else (np.zeros((0, 4, 4)), None)
         arcs = self._arcs(mt, Xb, X_BO) if len(mt.kind) else {}
-        out: list[list[Any]] = []
+        Xl = list(Xb)
+        out: list[Any] = []
+        counts: list[int] = []
         for ins in instrs:
             cls = type(ins)
-            m = len(out)
+            m = len(counts)
             if cls is pg.MoveJ or cls is pg.MoveL:
-                out.append([("G0" if cls is pg.MoveJ else "G1", Xb[m], ins.target, ins, "")])
+                out.append(("G0" if cls is pg.MoveJ else "G1", Xl[m], ins.target, ins, ""))
+                counts.append(1)
             elif cls is pg.MoveC:
                 c, u, planar, a, seg = arcs[m]
                 if planar:
@@ -245,22 +251,28 @@ class _Writer(Emitter):
                     keys = {"G17": "IJ", "G18": "IK", "G19": "JK"}[plane]
                     idx = {"I": 0, "J": 1, "K": 2}
                     extra = " ".join(f"{key}{fmt(off[idx[key]], 3)}" for key in keys)
-                    out.append([(f"{plane} {g}", Xb[m], ins.end, ins, " " + extra)])
+                    out.append((f"{plane} {g}", Xl[m], ins.end, ins, " " + extra))
+                    counts.append(1)
                 else:
                     self.note_once("arc", f"G-code: circles outside the XY, XZ and YZ planes written as G1 segments "
                                    f"(chord error <= {self.tol * 1e3:g} mm).")
-                    out.append([("G1", X, ins.end, ins, "") for X in seg])
-        return out
+                    out += [("G1", X, ins.end, ins, "") for X in seg]
+                    counts.append(len(seg))
+        return out, counts
 
     def tool(self, ins: Any) -> None:
         self.put(f"(USE TOOL {self.tool_names.get(ins.tool, ins.tool)})")
 
     def move(self, ins: Any, m: int) -> None:
         z, cur = ins.zone, self.modal.get("zone")
-        if cur is None or z.radius != cur.radius:
+        if z is not cur and (cur is None or z.radius != cur.radius):
             self.put("G61" if z.fine else f"G64 P{fmt(z.radius * 1000.0, 3)}")
             self.modal["zone"] = z
-        self.lines += self.mv[m]
+        line = self.mv[m]
+        if type(line) is str:
+            self.lines.append(line)
+        else:
+            self.lines += line
 
     def wait_di(self, ins: pg.WaitDI) -> None:
         q = ins.timeout if ins.timeout > 0 else FOREVER

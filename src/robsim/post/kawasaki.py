@@ -259,8 +259,6 @@ def _config_words(cart: list[pg.Target], robot: Any, dof: int) -> list[tuple[str
 _TRANS = re.compile(r"TRANS\(([^)]*)\)$")
 
 
-
-
 @no_gc
 def read(files: Mapping[str, str]) -> pg.Program:
     """Parse AS save files written by :func:`write` back into a Program (``planned=False``).

@@ -222,7 +222,6 @@ class _Writer(Emitter):
         self.put(f"BAS(#VEL_PTP, {fmt(s.joint * 100.0, 3)})")
 
 
-
 def _kv(keys: list[str], cols: list[Any]) -> list[Any]:
     out: list[Any] = []
     for i, (k, c) in enumerate(zip(keys, cols, strict=True)):

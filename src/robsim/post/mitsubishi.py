@@ -259,8 +259,6 @@ _PDEF = re.compile(r"(P[A-Z0-9]*)=\(([^)]*)\)\((\d+),(\d+)\)$")
 _JDEF = re.compile(r"(J[A-Z0-9]*)=\(([^)]*)\)$")
 
 
-
-
 @no_gc
 def read(files: Mapping[str, str]) -> pg.Program:
     """Parse MELFA-BASIC programs written by :func:`write` back into a Program (``planned=False``).

@@ -424,8 +424,6 @@ def _datas(text: str, fname: str) -> tuple[dict[str, tuple[str, list[dict[str, s
     return out, fast
 
 
-
-
 @no_gc
 def read(files: Mapping[str, str]) -> pg.Program:
     """Parse a VAL3 application written by :func:`write` back into a Program (``planned=False``).
@@ -607,13 +605,19 @@ class _Reader:
         out: list[Any] = []
         if not lines or lines[0] != "begin" or lines[-1] != "end":
             raise InputError(f"staubli: program {pname!r} must be 'begin' ... 'end'.")
-        self.fast_cache: dict[tuple[str, str, str], tuple[Any, pg.Speed, pg.Zone, str]] = {}
+        built, cache = self.built, {}
+        self.fast_cache: dict[tuple[str, str, str], tuple[Any, pg.Speed, pg.Zone, str]] = cache
         for k, ln in enumerate(lines[1:-1], 1):
-            self.where = where[k]
             f = _FAST.match(ln)
             if f is not None:  # nTraj=movel(pPoint[12],tTool,mDesc[3]): one match, no splitting
-                out.append(self.fast_move(*f.groups()))
+                op, tn, ti, tool_ref, md_ref = f.groups()
+                b = built.get(tn)
+                i = int(ti) if ti is not None else 0
+                t, wo = b[i] if b is not None and i < len(b) else self.target_nk(tn, i)
+                c = cache.get((op, md_ref, tool_ref)) or self.move_kind(op, md_ref, tool_ref)
+                out.append(c[0](t, c[1], c[2], c[3], wo))
                 continue
+            self.where = where[k]
             for rx, parse in _PARSERS:
                 m = rx.fullmatch(ln)
                 if m is not None:
@@ -630,17 +634,12 @@ class _Reader:
             raise unknown_routine(NAME, self.where, name)
         return pg.Call(name)
 
-    def fast_move(self, op: str, tn: str, ti: str | None, tool_ref: str, md_ref: str) -> Any:
-        b = self.built.get(tn)
-        k = int(ti) if ti is not None else 0
-        t, wo = b[k] if b is not None and k < len(b) else self.target_nk(tn, k)
-        key = (op, md_ref, tool_ref)
-        c = self.fast_cache.get(key)
-        if c is None:
-            is_j = op == "movej"
-            sz = self.mdesc(md_ref, is_j)
-            c = self.fast_cache[key] = (pg.MoveJ if is_j else pg.MoveL, sz[0], sz[1], self.tool(tool_ref))
-        return c[0](t, c[1], c[2], c[3], wo)
+    def move_kind(self, op: str, md_ref: str, tool_ref: str) -> tuple[Any, pg.Speed, pg.Zone, str]:
+        """The class, speed, zone and tool of the moves ``op(..., tool_ref, md_ref)`` (kept for the next ones)."""
+        is_j = op == "movej"
+        sz = self.mdesc(md_ref, is_j)
+        c = self.fast_cache[(op, md_ref, tool_ref)] = (pg.MoveJ if is_j else pg.MoveL, sz[0], sz[1], self.tool(tool_ref))
+        return c
 
     def move(self, m: re.Match[str], ln: str) -> Any:
         args = [s.strip() for s in re.split(r",(?![^\[]*\])", m.group(2))]

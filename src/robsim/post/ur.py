@@ -19,7 +19,7 @@ from robsim.errors import InputError
 from robsim.post import PostOutput
 from robsim.post._common import Namer, Num, Str, collect_targets, fmt, no_gc, table
 from robsim.post._emit import Emitter, check_program
-from robsim.post._read import ToolSetting, floats, memo, not_read
+from robsim.post._read import ToolSetting, floats, not_read
 
 NAME = "ur"
 EXTENSIONS = (".script",)
@@ -307,7 +307,6 @@ class _Writer(Emitter):
         self.lines.append(self.mv[m])
 
 
-
 # ============================================================================================
 # reader
 
@@ -384,6 +383,9 @@ class _Script:
                 self._comment(s, seen_code)
                 continue
             seen_code = True
+            if s[:6] in ("movel(", "movej(", "movec("):  # the bulk of a program
+                self.cur.append(self.move(s))
+                continue
             if s == "end":
                 if not stack:
                     return
@@ -508,11 +510,19 @@ class _Reader:
         self.zones: dict[float, pg.Zone] = {}
 
     def speed(self, v: float, joint: bool) -> pg.Speed:
-        return memo(self.speeds, ("j" if joint else "l", v),
-                    lambda: pg.Speed(0.1, joint=min(1.0, v / self.v_ref)) if joint else pg.Speed(v))
+        key = ("j" if joint else "l", v)
+        s = self.speeds.get(key)
+        if s is None:
+            s = self.speeds[key] = pg.Speed(0.1, joint=min(1.0, v / self.v_ref)) if joint else pg.Speed(v)
+        return s
 
     def zone(self, r: float) -> pg.Zone:
-        return pg.FINE if r == 0.0 else memo(self.zones, r, lambda: pg.Zone(r))
+        if r == 0.0:
+            return pg.FINE
+        z = self.zones.get(r)
+        if z is None:
+            z = self.zones[r] = pg.Zone(r)
+        return z
 
     def wob(self, w: str | None) -> str | None:
         if w is None:
