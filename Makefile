@@ -2,6 +2,8 @@
 PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
+# The suite runs on two worker processes (CI has 2 cores); PYTEST_WORKERS=0 runs it in one.
+PYTEST_WORKERS ?= 2
 
 .PHONY: demo test lint bench clean
 
@@ -22,13 +24,14 @@ demo: $(VENV)/.installed
 
 test: $(VENV)/.installed-dev
 	bash tools/ensure-chromium.sh
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(PYTEST_WORKERS)
 
 lint: $(VENV)/.installed-dev
 	$(BIN)/ruff check src tests benchmarks
 
+# every benchmark, then all figures beside their targets (benchmarks/targets.yaml); exit 1 on a miss
 bench: $(VENV)/.installed
-	for f in benchmarks/bench_*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
+	$(BIN)/python benchmarks/run.py
 
 clean:
 	rm -rf $(VENV) out .pytest_cache

@@ -13,6 +13,7 @@ from robsim import post
 from robsim.errors import InputError
 from robsim.post._common import collect_targets
 from robsim.post._emit import Emitter, check_program, move_targets, nearest_turn, one_of, targets_of
+from robsim.post._language import Limits
 from robsim.post._read import ToolSetting, floats, memo, roots
 from robsim.program import (
     FINE,
@@ -44,7 +45,7 @@ class _Toy(Emitter):
     MODAL = ("wobj", "tool")
     WAIT = ("wait {}", 2)
     DELAY_NOTE = "toy: a delay is a wait"
-    PORTS = (1, 8)
+    LIMITS = Limits(outputs=(1, 8), inputs=(1, 8))
     OUTPUT = ("out {0} {1}", ("off", "on"))
     INPUT = ("in {2} {1}\nthen", ("low", "high"))
     TIMEOUT_NOTE = "toy: no timeout"

@@ -2,43 +2,18 @@
 
 A :class:`Workpiece` is plain data that the readers fill and :mod:`robsim.path` consumes. Each edge
 carries an exact description of its curve in ``Edge.geom`` (a small dict of numpy arrays, one
-layout per ``geom["type"]``) and each face a description of its outward normal in ``Face.geom``:
-
-========== =========================================================================================
-curve      ``geom`` keys (all in the workpiece frame O, metres)
-========== =========================================================================================
-line       ``p`` (3,) point at u=0, ``d`` (3,) unit direction; P(u) = p + u d
-circle     ``c`` centre, ``x``, ``y`` unit axes, ``r`` radius; P(u) = c + r (cos u x + sin u y)
-ellipse    ``c``, ``x`` (major), ``y``, ``a``, ``b``; P(u) = c + a cos u x + b sin u y
-bspline    ``degree`` int, ``knots`` (n+degree+1,) full knot vector, ``poles`` (n, 3),
-           ``weights`` (n,) or None (also used for Bezier curves: knots 0/1 with multiplicity p+1)
-polyline   ``points`` (n, 3); u is the cumulative chord length
-kernel     nothing: evaluated through OpenCascade on ``Edge.handle`` (hyperbolas, offsets, ...)
-========== =========================================================================================
-
-========== =========================================================================================
-surface    ``geom`` keys; the outward normal n (face orientation already applied)
-========== =========================================================================================
-plane      ``n`` (3,)
-cylinder   ``o`` axis point, ``a`` unit axis, ``sign``; n = sign * radial
-cone       ``o``, ``a``, ``semi`` (rad), ``sign``; n = sign * (cos(semi) radial - sin(semi) a)
-sphere     ``c``, ``sign``; n = sign * (p - c) / |p - c|
-torus      ``o``, ``a``, ``R`` major radius, ``sign``; n = sign * (p - m) / |p - m|, m on the spine
-segments   ``normals`` (nseg, 3): per-segment normals along each polyline edge (meshes), keyed by
-           edge id in ``geom["by_edge"]``
-constant   ``n`` (3,): one normal everywhere (DXF extrusion direction)
-bsurf      ``pu``, ``pv`` degrees, ``tu``, ``tv`` full knot vectors, ``poles`` (nu, nv, 3),
-           ``weights`` (nu, nv) or None, ``periods`` (u, v; None when not periodic), ``sign``;
-           n = sign * (S_u x S_v) / |S_u x S_v| (B-spline and Bezier faces)
-kernel     nothing: evaluated through OpenCascade on ``Face.handle`` via the edge's pcurve
-========== =========================================================================================
+layout per ``geom["type"]``: line, circle, ellipse, bspline, polyline, kernel) and each face a
+description of its outward normal in ``Face.geom``; the layouts are listed in
+``docs/cad-geometry.md`` in the repository. The readers hand it its triangulation. Frame K (the
+workpiece's own), metres.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -49,7 +24,10 @@ FloatArray = NDArray[np.float64]
 
 EDGE_KINDS = ("line", "arc", "circle", "ellipse", "bezier", "bspline", "other")
 
-__all__ = ["EDGE_KINDS", "Edge", "Face", "Part", "Workpiece"]
+Mesh = tuple[FloatArray, NDArray[np.int64], NDArray[np.int64]]
+"""A triangulation: vertices (V, 3) m, triangles (T, 3) int, the face id of every triangle (T,) (-1: none)."""
+
+__all__ = ["EDGE_KINDS", "Edge", "Face", "Part", "Workpiece", "Mesh"]
 
 
 @dataclass(eq=False)
@@ -174,7 +152,7 @@ class Part:
 
 
 class Workpiece:
-    """Edges, faces, adjacency and triangulation of one CAD file, in metres, frame O.
+    """Edges, faces, adjacency and triangulation of one CAD file, in metres, frame K (the CAD model's own).
 
     Attributes
     ----------
@@ -190,6 +168,10 @@ class Workpiece:
     skipped : list of str
         What the reader left out of a damaged file read with ``allow_partial`` (one phrase
         each: line, entity, why); empty for a complete model.
+
+    A reader of exact geometry (a CAD kernel) hands the workpiece its ``mesher``
+    (``mesher(deflection) -> Mesh``, called once per deflection) and its ``bounds`` (``bounds() ->
+    (2, 3)``, the tight box); a mesh file hands it its own triangles (``mesh_data``).
     """
 
     def __init__(
@@ -201,9 +183,10 @@ class Workpiece:
         units: str = "m",
         parts: list[Part] | None = None,
         shape: Any = None,
-        mesh_data: tuple[FloatArray, NDArray[np.int64]] | tuple[FloatArray, NDArray[np.int64], NDArray[np.int64]]
-        | None = None,
+        mesh_data: tuple[FloatArray, NDArray[np.int64]] | Mesh | None = None,
         skipped: list[str] | None = None,
+        mesher: Callable[[float], Mesh] | None = None,
+        bounds: Callable[[], FloatArray] | None = None,
     ) -> None:
         self.edges = edges
         self.faces = faces
@@ -214,9 +197,11 @@ class Workpiece:
         ]
         self.shape = shape
         self.skipped = list(skipped or [])
-        self._mesh_cache: dict[float, tuple[FloatArray, NDArray[np.int64], NDArray[np.int64]]] = {}
+        self._mesher = mesher
+        self._bounds = bounds
+        self._mesh_cache: dict[float, Mesh] = {}
         # a mesh file's own triangles: (V, T) or (V, T, face id per triangle)
-        self._fixed_mesh: tuple[FloatArray, NDArray[np.int64], NDArray[np.int64]] | None = None
+        self._fixed_mesh: Mesh | None = None
         if mesh_data is not None:
             V, T = mesh_data[0], mesh_data[1]
             fid = mesh_data[2] if len(mesh_data) > 2 else np.full(len(T), -1, dtype=np.int64)  # type: ignore[misc]
@@ -229,27 +214,11 @@ class Workpiece:
 
     def edge(self, edge_id: int) -> Edge:
         """The edge with this id; InputError naming the id if there is none."""
-        try:
-            i = int(edge_id)
-        except (TypeError, ValueError):
-            raise InputError(f"edge id {edge_id!r} is not an integer") from None
-        if i != edge_id or not 0 <= i < len(self.edges):
-            raise InputError(
-                f"unknown edge id {edge_id!r} in {self.source.name} (valid ids are 0 to {len(self.edges) - 1})"
-            )
-        return self.edges[i]
+        return _by_id(self.edges, edge_id, "edge", self.source.name)
 
     def face(self, face_id: int) -> Face:
         """The face with this id; InputError naming the id if there is none."""
-        try:
-            i = int(face_id)
-        except (TypeError, ValueError):
-            raise InputError(f"face id {face_id!r} is not an integer") from None
-        if i != face_id or not 0 <= i < len(self.faces):
-            raise InputError(
-                f"unknown face id {face_id!r} in {self.source.name} (valid ids are 0 to {len(self.faces) - 1})"
-            )
-        return self.faces[i]
+        return _by_id(self.faces, face_id, "face", self.source.name)
 
     @property
     def adjacency(self) -> dict[int, tuple[int, ...]]:
@@ -267,13 +236,11 @@ class Workpiece:
 
     @property
     def bbox(self) -> FloatArray:
-        """(2, 3) float: min and max corner, metres (frame O): the kernel's tight box for CAD solids,
+        """(2, 3) float: min and max corner, metres (frame K): the kernel's tight box for CAD solids,
         the vertices for meshes, the edges (B-splines by their control polygons) for drawings."""
         if not hasattr(self, "_bbox"):
-            if self.shape is not None:
-                from robsim.cad.occ import shape_bbox
-
-                self._bbox = shape_bbox(self.shape)
+            if self._bounds is not None:
+                self._bbox = self._bounds()
                 return self._bbox.copy()
             if self._fixed_mesh is not None and len(self._fixed_mesh[0]):
                 pts = self._fixed_mesh[0]
@@ -297,7 +264,7 @@ class Workpiece:
 
         Returns
         -------
-        vertices : (V, 3) float, metres, frame O
+        vertices : (V, 3) float, metres, frame K
         triangles : (T, 3) int, counter-clockwise about the outward normal
         """
         V, T, _ = self._mesh_full(deflection)
@@ -307,20 +274,32 @@ class Workpiece:
         """(T,) int: the face id of every triangle of ``mesh(deflection)`` (-1 when unknown)."""
         return self._mesh_full(deflection)[2]
 
-    def _mesh_full(self, deflection: float) -> tuple[FloatArray, NDArray[np.int64], NDArray[np.int64]]:
+    def _mesh_full(self, deflection: float) -> Mesh:
         if self._fixed_mesh is not None:
             return self._fixed_mesh
         if not (np.isfinite(deflection) and deflection > 0):
             raise InputError(f"mesh deflection {deflection!r} must be a positive number of metres")
         key = float(deflection)
         if key not in self._mesh_cache:
-            if self.shape is None:
+            if self._mesher is None:
                 self._mesh_cache[key] = (np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), np.zeros(0, np.int64))
             else:
-                from robsim.cad.occ import triangulate
-
-                self._mesh_cache[key] = triangulate(self.shape, [f.handle for f in self.faces], key)
+                self._mesh_cache[key] = self._mesher(key)
         return self._mesh_cache[key]
+
+
+_Item = TypeVar("_Item", Edge, Face)
+
+
+def _by_id(items: Sequence[_Item], item_id: Any, what: str, source: str) -> _Item:
+    """``items[item_id]`` for an integer id in range; InputError naming the id otherwise."""
+    try:
+        i = int(item_id)
+    except (TypeError, ValueError):
+        raise InputError(f"{what} id {item_id!r} is not an integer") from None
+    if i != item_id or not 0 <= i < len(items):
+        raise InputError(f"unknown {what} id {item_id!r} in {source} (valid ids are 0 to {len(items) - 1})")
+    return items[i]
 
 
 def _edge_extent_points(e: Edge) -> FloatArray:

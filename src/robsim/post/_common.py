@@ -16,9 +16,8 @@ the value within half a unit of the last digit.
 
 from __future__ import annotations
 
-import math
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -26,9 +25,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robsim.errors import InputError
+from robsim.post._language import registry
 from robsim.program import no_gc  # the posts pause the GC the way the program builder does
 
-__all__ = ["no_gc", "Num", "Int", "Str", "table", "fmt", "Namer", "safe_text", "parse_floats", "quadrant", "check_range",
+__all__ = ["no_gc", "Num", "Int", "Str", "table", "fmt", "Namer", "safe_text", "parse_floats", "check_range", "given_or_derived",
            "target_configs", "arm_bits"]
 
 
@@ -270,19 +270,11 @@ def parse_floats(text: str, what: str, count: int | None = None) -> NDArray[np.f
     return a
 
 
-def quadrant(q: ArrayLike) -> NDArray[np.int64]:
-    """ABB quadrant numbers ``floor(q / 90 deg)`` of joint values (rad), robust to 1e-9 rad noise."""
-    return np.floor(np.asarray(q, dtype=np.float64) / (math.pi / 2) + 1e-9).astype(np.int64)
-
-
 def check_range(values: ArrayLike, lo: float, hi: float, what: str) -> None:
     """InputError if any value is outside [lo, hi]."""
     v = np.asarray(values, dtype=np.float64)
     if v.size and (v.min() < lo or v.max() > hi):
         raise InputError(f"{what} must lie in [{lo}, {hi}], got {float(v.min())}..{float(v.max())}.")
-
-
-_LANG_BRAND = {"ABB RAPID": "abb", "KUKA KRL": "kuka", "Fanuc TP": "fanuc", "G-code": "kuka"}
 
 
 def target_configs(targets: Sequence[Any], Q: ArrayLike, keys: Sequence[str], robot: Any, lang: str
@@ -302,7 +294,8 @@ def target_configs(targets: Sequence[Any], Q: ArrayLike, keys: Sequence[str], ro
         The flags the language writes.
     robot : robsim.robots.Robot or None
     lang : str
-        Language name for the error message.
+        The language's label (``Language.label``): the error messages name it, and the registry
+        tells whose flags it writes.
     """
     out: list[dict[str, Any]] = [t.config for t in targets]
     kset = set(keys)
@@ -317,7 +310,8 @@ def target_configs(targets: Sequence[Any], Q: ArrayLike, keys: Sequence[str], ro
     f = getattr(robot, "brand_config", None)
     if f is None:
         raise InputError(f"{lang}: robot {getattr(robot, 'id', robot)!r} has no brand_config().")
-    brand = _LANG_BRAND.get(lang)  # the language's maker, whatever robot runs it
+    language = registry.find(lambda x: x.label == lang)
+    brand = language.brand if language is not None else None  # the language's maker, whatever robot runs it
     for j, i in enumerate(missing):
         c = dict(out[i])
         flags = f(Qm[j], brand=brand) if brand is not None else f(Qm[j])  # brand_config takes one pose
@@ -463,6 +457,27 @@ def chunks(instructions: Sequence[Any], max_moves: int) -> list[list[Any]]:
             n += 1
         parts[-1].append(ins)
     return parts
+
+
+def given_or_derived(targets: Sequence[Any], Q: NDArray[np.float64], robot: Any, lang: str, key: str,
+                     given: Callable[[int, Any], Any], derive: Callable[[NDArray[np.float64], NDArray[np.int64]], Any]
+                     ) -> Any:
+    """The configuration flags a language writes for each target, in the target order.
+
+    ``given(i, target)`` reads the flags a target carries (None where it has none); the flags of
+    the others come from one ``derive(Q, bits)`` call with their joint values ``Q`` (K, n) rad and
+    their :func:`arm_bits` (K, 3). When no target has ``config[key]``, ``derive``'s result for all
+    of them is returned as it is; otherwise a list.
+    """
+    if not any(key in (t.config or {}) for t in targets):  # the usual case: flags to derive for every target
+        return derive(Q, arm_bits(targets, Q, robot, lang))
+    out = [given(i, t) for i, t in enumerate(targets)]
+    need = [i for i, v in enumerate(out) if v is None]
+    if need:
+        got = derive(Q[need], arm_bits([targets[i] for i in need], Q[need], robot, lang))
+        for i, g in zip(need, got, strict=True):
+            out[i] = g
+    return out
 
 
 def arm_bits(targets: Sequence[Any], Q: NDArray[np.float64], robot: Any, lang: str) -> NDArray[np.int64]:

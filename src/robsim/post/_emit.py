@@ -1,7 +1,7 @@
 """The instruction walk every post processor shares: one pass over an instruction list, in order.
 
 A language's writer is a small subclass of :class:`Emitter`. It declares how its statements look
-(``CALL``, ``COMMENT``, ``WAIT``, ``OUTPUT``, ``INPUT``, its I/O numbers ``PORTS``, the notes for
+(``CALL``, ``COMMENT``, ``WAIT``, ``OUTPUT``, ``INPUT``, its ``LIMITS``, the notes for
 what it cannot hold, and ``SYNC`` for a controller that runs ahead of the robot) and gives a method
 for what it writes its own way: ``move`` always, ``tool`` / ``wobj`` when the language sets the tool
 or the work object by a statement of its own, and any instruction whose default does not fit.
@@ -17,6 +17,7 @@ The walk knows no language: names, units, limits and statements come from the su
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Sequence
+from functools import partial
 from typing import Any, ClassVar
 
 import numpy as np
@@ -24,6 +25,7 @@ from numpy.typing import NDArray
 
 from robsim.errors import InputError
 from robsim.post._common import TargetSet, chunks, fmt, safe_text
+from robsim.post._language import Limits
 from robsim.program import MOVE_A, MOVE_C, Call, Comment, MoveC, MoveJ, MoveL, Program, SetDO, SyncMotion, WaitDI, WaitTime
 
 __all__ = ["Emitter", "check_program", "move_targets", "nearest_turn", "one_of", "shown", "targets_of"]
@@ -68,8 +70,9 @@ class Emitter:
     """A wait statement (``{}`` the seconds) and the decimals of its seconds."""
     DELAY_NOTE: ClassVar[str] = ""
     """Noted once when a SetDO delay is written as a wait before the output."""
-    PORTS: ClassVar[tuple[int, int] | None] = None
-    """First and last digital I/O number of the language (None: any)."""
+    LIMITS: ClassVar[Limits] = Limits()
+    """The language's limits (``Language.limits``); :meth:`port` checks I/O numbers against its ``outputs``
+    and ``inputs`` (None: any)."""
     PORT_NAME: ClassVar[str] = "I/O number"
     OUTPUT: ClassVar[tuple[str, tuple[str, str]]] = ("{0}={1}", ("0", "1"))
     """Output statement (``{0}`` the port, ``{1}`` the word for the value, ``{2}`` the port as an integer) and
@@ -104,7 +107,8 @@ class Emitter:
     def walk(self, instrs: Sequence[Any]) -> list[str]:
         """The statements of ``instrs``: per-instruction methods called in order (see the module docstring)."""
         self.lines = []
-        self.modal = modal = {}
+        modal: dict[str, Any] = {}
+        self.modal = modal
         self.moving = False
         self.begin(instrs)
         # bound once: the walk runs once per point of a program
@@ -192,9 +196,10 @@ class Emitter:
         self.put(form.format(fmt(seconds, decimals)))
 
     def port(self, port: int, out: bool) -> None:
-        """InputError if the language has no digital output (``out``) or input ``port`` (``PORTS``)."""
-        if self.PORTS is not None and not self.PORTS[0] <= port <= self.PORTS[1]:
-            raise InputError(f"{self.LABEL}: {self.PORT_NAME} must be {self.PORTS[0]}..{self.PORTS[1]}, got {port}.")
+        """InputError if the language has no digital output (``out``) or input ``port`` (``LIMITS``)."""
+        first_last = self.LIMITS.outputs if out else self.LIMITS.inputs
+        if first_last is not None and not first_last[0] <= port <= first_last[1]:
+            raise InputError(f"{self.LABEL}: {self.PORT_NAME} must be {first_last[0]}..{first_last[1]}, got {port}.")
 
     def output(self, port: int, value: bool) -> str:
         """The statement that sets digital output ``port`` to ``value`` (``OUTPUT``)."""
@@ -250,7 +255,7 @@ class Emitter:
         """:meth:`split` of every routine, each split noted (``runs``: how a routine runs its parts)."""
         out: list[tuple[str, list[Any]]] = []
         for name, instrs in routines:
-            parts = self.split(name, instrs, max_moves, lambda k, name=name: part_name(name, k))
+            parts = self.split(name, instrs, max_moves, partial(part_name, name))
             if len(parts) > 1:
                 names = [n for n, _ in parts[1:]]
                 self.notes.append(f"{self.LABEL}: program {name!r} has more than {max_moves} moves; split into "

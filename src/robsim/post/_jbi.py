@@ -130,7 +130,8 @@ def parse(fname: str, text: str) -> Parsed:
     if not lines or lines[0].strip() != "/JOB" or not sep:
         raise InputError(f"yaskawa: {fname!r} is not an INFORM job (/JOB ... //INST ... END).")
     job: Parsed | None = None
-    postype, user, tool, rc = "", 0, 0, (0,) * 6
+    postype, user, tool = "", 0, 0
+    rc: tuple[int, ...] = (0,) * 6
     cur = (postype, user, tool, rc)
     npos = None
     pts: list[str] = []

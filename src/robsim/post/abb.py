@@ -19,12 +19,15 @@ from robsim.errors import InputError
 from robsim.post import PostOutput
 from robsim.post._common import Int, Namer, Num, Str, collect_targets, fmt, no_gc, table, target_configs, target_names
 from robsim.post._emit import Emitter, check_program, move_targets, shown
+from robsim.post._language import Language, Limits
 from robsim.post._read import floats, not_read
+from robsim.robots import flags
 
-NAME = "abb"
-EXTENSIONS = (".mod", ".pgf")
 MAX_ID = 32
 MAX_MOVES = 2000
+LANGUAGE = Language(name="abb", label="ABB RAPID", extensions=(".mod", ".pgf"), brand="abb", default_for=("abb",),
+                    limits=Limits(name_length=MAX_ID, moves=MAX_MOVES), module=__name__)
+NAME, EXTENSIONS = LANGUAGE.name, LANGUAGE.extensions
 
 RESERVED = (
     "ALIAS AND BACKWARD CASE CONNECT CONST DEFAULT DIV DO ELSE ELSEIF ENDFOR ENDFUNC ENDIF ENDMODULE "
@@ -64,12 +67,13 @@ def _confdata(ts: Any, robot: Any) -> np.ndarray:
         out[:] = [[t.config[k] for k in keys] for t in ts.cart]
         return out
     cfgs = target_configs(ts.cart, np.nan_to_num(ts.Q), ("cfx",), robot, "ABB RAPID")
-    quad = np.floor(ts.Q[:, [0, 3, 5]] / (math.pi / 2) + 1e-9)
+    finite = np.all(np.isfinite(ts.Q[:, [0, 3, 5]]), axis=1)
+    quad = flags.quadrant(np.degrees(np.nan_to_num(ts.Q[:, [0, 3, 5]])))
     for i, (t, c) in enumerate(zip(ts.cart, cfgs, strict=True)):
         if have[i]:
             out[i] = [t.config[k] for k in keys]
-        elif np.all(np.isfinite(quad[i])):
-            out[i, :3] = quad[i].astype(np.int64)
+        elif finite[i]:
+            out[i, :3] = quad[i]
             out[i, 3] = int(c["cfx"])
         else:
             raise InputError(f"ABB RAPID: target {t.name or i!r} has neither cf1/cf4/cf6 nor a joint solution.")
@@ -141,7 +145,7 @@ def _v4(q: np.ndarray) -> str:
 class _Writer(Emitter):
     """RAPID statements of a program: names, data declarations and one method per instruction."""
 
-    LABEL = "ABB RAPID"
+    LABEL, LIMITS = LANGUAGE.label, LANGUAGE.limits
     INDENT = "    "
     CALL = "{};"
     COMMENT = ("! {}", 78, "")
@@ -335,7 +339,9 @@ def _split_args(s: str) -> list[str]:
     """Split a RAPID argument list at top-level commas."""
     if "[" not in s and "(" not in s:
         return [a.strip() for a in s.split(",")]
-    out, depth, cur = [], 0, []
+    out: list[str] = []
+    cur: list[str] = []
+    depth = 0
     for ch in s:
         if ch in "[(":
             depth += 1

@@ -20,12 +20,15 @@ from robsim.errors import InputError
 from robsim.post import PostOutput
 from robsim.post._common import Int, Namer, Num, Str, collect_targets, fmt, no_gc, safe_text, table, target_configs
 from robsim.post._emit import Emitter, check_program, shown
+from robsim.post._language import Language, Limits
 from robsim.post._read import floats, memo, not_read, roots, unknown_routine
 
-NAME = "fanuc"
-EXTENSIONS = (".ls",)
 MAX_MOVES = 2000
 NAME_LEN = 12
+LANGUAGE = Language(name="fanuc", label="Fanuc TP", extensions=(".ls",), brand="fanuc", default_for=("fanuc",),
+                    limits=Limits(name_length=NAME_LEN, moves=MAX_MOVES, outputs=(1, 4096), inputs=(1, 4096)),
+                    module=__name__)
+NAME, EXTENSIONS = LANGUAGE.name, LANGUAGE.extensions
 RESERVED = ("CALL END JMP LBL IF SELECT WAIT DO DI PR R UFRAME UTOOL PAYLOAD OFFSET TOOL_OFFSET SKIP "
             "RUN PAUSE ABORT MESSAGE REMARK").split()
 
@@ -87,13 +90,12 @@ def write(program: pg.Program, *, robot: Any = None, max_moves: int = MAX_MOVES,
 class _Writer(Emitter):
     """TP programs: ``/MN`` statements, one method per instruction, and the ``/POS`` data."""
 
-    LABEL = "Fanuc TP"
+    LABEL, LIMITS = LANGUAGE.label, LANGUAGE.limits
     INDENT = "  "
     CALL = "CALL {} ;"
     MODAL = ("wobj", "tool")
     WAIT = ("WAIT {}(sec) ;", 2)
     DELAY_NOTE = "Fanuc TP: a SetDO delay is written as WAIT before the output."
-    PORTS = (1, 4096)
     OUTPUT = ("DO[{0}]={1} ;", ("OFF", "ON"))
     INPUT = ("WAIT DI[{0}]={1} ;", ("OFF", "ON"))
     TIMEOUT_NOTE = "Fanuc TP: WaitDI timeouts are not written (WAIT DI waits forever)."
@@ -349,13 +351,13 @@ def _positions(text: str, fname: str) -> dict[int, Any]:
         J = floats(" ".join(joint_nums).translate(_LET), f"Fanuc TP: {fname}: joint positions must have J1..J6 numbers.",
                    (-1, 6))
     ci = ji = 0
-    Xc = sp.pose_from_vendor(C, "fanuc") if cart_nums else None
-    for i, k, f, c in zip(idx, kinds, frames, cfgs, strict=True):
-        if k == "C":
-            out[i] = ("C", f[0], f[1], " ".join(c.split()).replace(" ,", ","), Xc[ci])
+    Xc = sp.pose_from_vendor(C, "fanuc") if cart_nums else np.zeros((0, 4, 4))
+    for p, kind, fr, cfg in zip(idx, kinds, frames, cfgs, strict=True):
+        if kind == "C":
+            out[p] = ("C", fr[0], fr[1], " ".join(cfg.split()).replace(" ,", ","), Xc[ci])
             ci += 1
         else:
-            out[i] = ("J", f[0], f[1], np.radians(J[ji]))
+            out[p] = ("J", fr[0], fr[1], np.radians(J[ji]))
             ji += 1
     return out
 

@@ -20,23 +20,27 @@ from robsim.errors import InputError
 from robsim.post import PostOutput
 from robsim.post._common import Namer, Num, Str, arm_bits, no_gc, table
 from robsim.post._emit import Emitter, nearest_turn
+from robsim.post._language import Capabilities, Language, Limits
 from robsim.post._read import memo, not_read, roots, unknown_routine
-
-NAME = "kawasaki"
-EXTENSIONS = (".as", ".pg")
+from robsim.robots import flags
 
 _MAX_NAME = 15
+_MAX_MOVES = 2000
+LANGUAGE = Language(name="kawasaki", label="kawasaki", extensions=(".as", ".pg"), brand="kawasaki",
+                    default_for=("kawasaki",), limits=Limits(name_length=_MAX_NAME, moves=_MAX_MOVES, inputs=(1, 999)),
+                    capabilities=Capabilities(lookahead=True), module=__name__)
+NAME, EXTENSIONS = LANGUAGE.name, LANGUAGE.extensions
+
 _RESERVED = ("program end trans joints base tool speed accuracy always fine jmove lmove c1move c2move signal break "
              "twait swait call lefty righty above below uwrist dwrist home draw shift point here mm s "
              "if then else end while do for to step goto return stop halt pause").split()
 _INPUT0 = 1000
 
 def config_words(Q: NDArray[np.float64], bits: NDArray[np.int64]) -> list[tuple[str, str, str]]:
-    """AS configuration commands (arm, elbow, wrist) of arm bits ``(M, 3)``, as ``brand_config``:
+    """AS configuration commands (arm, elbow, wrist) of arm bits ``(M, 3)`` (``robsim.robots.flags``):
     RIGHTY for a wrist centre in front of the J1 axis, ABOVE for elbow up, DWRIST for a flipped wrist."""
-    b = np.asarray(bits, dtype=np.int64)
-    return [("RIGHTY" if s == 0 else "LEFTY", "ABOVE" if e == 0 else "BELOW", "DWRIST" if w else "UWRIST")
-            for s, e, w in b.tolist()]
+    f = flags.compute(LANGUAGE.brand, Q, bits)
+    return list(zip(f["shoulder"].tolist(), f["elbow"].tolist(), f["wrist"].tolist(), strict=True))
 
 
 def _oat(X: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -49,7 +53,7 @@ def _trans(v: NDArray[np.float64], sep: str = ",") -> str:
 
 
 @no_gc
-def write(program: pg.Program, *, robot: Any = None, max_moves: int = 2000, joint_moves: str = "precision"
+def write(program: pg.Program, *, robot: Any = None, max_moves: int = _MAX_MOVES, joint_moves: str = "precision"
           ) -> PostOutput:
     """Write ``program`` as an AS save file ``{"<name>.as": text}`` plus notes.
 
@@ -100,7 +104,7 @@ class _Writer(Emitter):
     """AS programs: locations batched in ``.TRANS`` / ``.JOINTS``, one method per instruction, ``BREAK``
     before I/O after a move (AS runs ahead of the robot)."""
 
-    LABEL = NAME
+    LABEL, LIMITS = LANGUAGE.label, LANGUAGE.limits
     INDENT = "  "
     CALL = "CALL {}"
     COMMENT = ("; {}", 120, "")
@@ -220,16 +224,19 @@ class _Writer(Emitter):
             self.put(f"JMOVE {jn}")
         else:
             i = self.ref_c[id(ins.target)]
-            for w, key in zip(self.cfg_words[i], ("arm", "elbow", "wrist"), strict=True):
-                if self.changed(key, w):
-                    self.put(w)
+            for word, flag in zip(self.cfg_words[i], ("arm", "elbow", "wrist"), strict=True):
+                if self.changed(flag, word):
+                    self.put(word)
             self.put(f"JMOVE {self.cn[i]}")
 
     def port(self, port: int, out: bool) -> None:
         if out and port < 1:
             raise InputError(f"kawasaki: output signal must be >= 1, got {port}.")
-        if not out and not 1 <= port <= 999:
-            raise InputError(f"kawasaki: input signal must be 1..999 (written as 1001..1999), got {port}.")
+        first_last = self.LIMITS.inputs
+        if not out and first_last is not None and not first_last[0] <= port <= first_last[1]:
+            lo, hi = first_last
+            raise InputError(f"kawasaki: input signal must be {lo}..{hi} (written as {_INPUT0 + lo}..{_INPUT0 + hi}), "
+                             f"got {port}.")
 
     def wait_di(self, ins: pg.WaitDI) -> None:
         self.port(ins.port, False)

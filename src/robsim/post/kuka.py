@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -19,12 +20,16 @@ from robsim.errors import InputError
 from robsim.post import PostOutput
 from robsim.post._common import Int, Namer, Num, Str, collect_targets, fmt, no_gc, table, target_configs, target_names
 from robsim.post._emit import Emitter, check_program, move_targets, shown
+from robsim.post._language import Language, Limits
 from robsim.post._read import ToolSetting, memo, not_read, roots
+from robsim.robots import flags
 
-NAME = "kuka"
-EXTENSIONS = (".src", ".dat")
 MAX_ID = 24
 MAX_MOVES = 1000
+LANGUAGE = Language(name="kuka", label="KUKA KRL", extensions=(".src", ".dat"), brand="kuka", default_for=("kuka",),
+                    limits=Limits(name_length=MAX_ID, moves=MAX_MOVES, outputs=(1, 4096), inputs=(1, 4096)),
+                    module=__name__)
+NAME, EXTENSIONS = LANGUAGE.name, LANGUAGE.extensions
 
 RESERVED = (
     "AND ANIN ANOUT B_AND B_NOT B_OR B_EXOR BOOL BRAKE C_DIS C_ORI C_PTP C_VEL CASE CAST_FROM CAST_TO CHAR "
@@ -67,7 +72,7 @@ def _st(ts: Any, robot: Any) -> np.ndarray:
         out[:] = [[t.config["S"], t.config["T"]] for t in ts.cart]
         return out
     cfgs = target_configs(ts.cart, np.nan_to_num(ts.Q), ("S",), robot, "KUKA KRL")
-    turn = ((ts.Q < 0) * (1 << np.arange(ts.Q.shape[1]))).sum(axis=1)
+    turn = flags.sign_bits(np.nan_to_num(ts.Q))
     for i, (t, c) in enumerate(zip(ts.cart, cfgs, strict=True)):
         out[i, 0] = int(c["S"])
         if "T" in c:
@@ -126,7 +131,7 @@ def write(program: pg.Program, *, robot: Any = None, max_moves: int = MAX_MOVES,
 class _Writer(Emitter):
     """KRL statements: the data list of a routine and one method per instruction."""
 
-    LABEL = "KUKA KRL"
+    LABEL, LIMITS = LANGUAGE.label, LANGUAGE.limits
     INDENT = "  "
     CALL = "{}( )"
     COMMENT = ("; {}", 76, "")
@@ -134,7 +139,6 @@ class _Writer(Emitter):
     WAIT = ("WAIT SEC {}", 3)
     DELAY_NOTE = ("KUKA KRL: $OUT has no delay option; a SetDO delay is written as WAIT SEC before the output "
                   "(the robot stops there).")
-    PORTS = (1, 4096)
     OUTPUT = ("$OUT[{0}] = {1}", ("FALSE", "TRUE"))
     INPUT = ("WAIT FOR $IN[{0}] == {1}", ("FALSE", "TRUE"))
     TIMEOUT_NOTE = "KUKA KRL: WAIT FOR has no timeout; WaitDI timeouts are not written."
@@ -351,7 +355,7 @@ def _targets(files: dict[str, str]) -> dict[str, Any]:
         cfg_of: dict[tuple[int, int], dict[str, int]] = {}  # equal flags share one dict (replace, not mutate)
         for i, (n, X) in enumerate(zip(pos_names, list(Xs), strict=True)):
             key = (ST[i][0], ST[i][1])
-            targets[n] = pg.Target(X, None, memo(cfg_of, key, lambda k=key: {"S": k[0], "T": k[1]}), n)
+            targets[n] = pg.Target(X, None, memo(cfg_of, key, partial(dict, S=key[0], T=key[1])), n)
     if ax_names:
         Q = np.radians(_bulk(ax_vals, _E6AXIS_KEYS, "E6AXIS")[:, :6])
         for i, n in enumerate(ax_names):

@@ -18,18 +18,22 @@ from robsim import program as pg
 from robsim import spatial
 from robsim.errors import InputError
 from robsim.post import PostOutput
-from robsim.post._common import Namer, Num, Str, arm_bits, no_gc, safe_text, table
+from robsim.post._common import Namer, Num, Str, given_or_derived, no_gc, safe_text, table
 from robsim.post._emit import Emitter
+from robsim.post._language import Language, Limits
 from robsim.post._read import floats, memo, not_read, roots, unknown_routine
+from robsim.robots import flags as robot_flags
 
-NAME = "mitsubishi"
-EXTENSIONS = (".prg",)
+_VAR_LEN = 8
+_MAX_MOVES = 2000
+LANGUAGE = Language(name="mitsubishi", label="mitsubishi", extensions=(".prg",), brand="mitsubishi",
+                    default_for=("mitsubishi",), limits=Limits(name_length=_VAR_LEN, moves=_MAX_MOVES), module=__name__)
+NAME, EXTENSIONS = LANGUAGE.name, LANGUAGE.extensions
 
 _MAX_STEP = 32767
 _STEP_LEN = 127
 _TEXT_LEN = _STEP_LEN - len(f"{_MAX_STEP} ' ")  # comment text of a step, whatever its number
 _HEAD = " - RobSim"
-_VAR_LEN = 8
 _PROG_LEN = 12
 _RESERVED = ("MOV MVS MVR MVR2 MVR3 MVC MVA SPD OVRD JOVRD CNT FINE DLY WAIT END TOOL BASE HLT CALLP GOTO GOSUB "
              "RETURN IF THEN ELSE FOR NEXT DEF REM ACCEL OADL HOPEN HCLOSE WTH WTHIF INV FRAM DIST PI "
@@ -37,41 +41,28 @@ _RESERVED = ("MOV MVS MVR MVR2 MVR3 MVC MVA SPD OVRD JOVRD CNT FINE DLY WAIT END
 
 def turns(q: NDArray[np.float64]) -> NDArray[np.int64]:
     """Turn number per joint (rad in, int out): k for ``-180 + 360 k < J <= 180 + 360 k`` (deg)."""
-    d = np.degrees(np.asarray(q, dtype=np.float64))
-    return np.ceil((d - 180.0) / 360.0 - 1e-12).astype(np.int64)
+    return robot_flags.turn(np.degrees(q))
 
 
 def flags(Q: NDArray[np.float64], bits: NDArray[np.int64]) -> NDArray[np.int64]:
     """(M, 2) FL1, FL2 of joint solutions ``Q`` (M, n) rad and arm bits ``(M, 3)``.
 
     FL1 = 4 RIGHT (shoulder bit 0) + 2 ABOVE (elbow bit 0) + 1 NONFLIP (wrist bit 0); FL2 one
-    signed 4-bit turn count per axis, axis 1 in the lowest nibble. The same rule as
-    ``robsim.robots.Robot.brand_config``.
+    signed 4-bit turn count per axis, axis 1 in the lowest nibble. The rule of
+    ``robsim.robots.flags`` (the one ``Robot.brand_config`` uses).
     """
-    Q = np.asarray(Q, dtype=np.float64)
-    b = np.asarray(bits, dtype=np.int64)
-    fl1 = 4 * (1 - b[:, 0]) + 2 * (1 - b[:, 1]) + (1 - b[:, 2])
-    t = turns(Q)
-    if np.any(t < -8) or np.any(t > 7):
-        raise InputError("mitsubishi: a joint turns more than the -8..7 turns FL2 can hold.")
-    fl2 = np.sum((t & 0xF).astype(np.int64) << (4 * np.arange(Q.shape[1], dtype=np.int64))[None, :], axis=1)
-    return np.stack([fl1, fl2], axis=1)
+    f = robot_flags.compute(LANGUAGE.brand, Q, bits)
+    return np.stack([f["fl1"], f["fl2"]], axis=1)
 
 
 def _target_flags(targets: list[pg.Target], Q: NDArray[np.float64], robot: Any) -> NDArray[np.int64]:
-    if not any("fl1" in (t.config or {}) for t in targets):  # flags to derive for every target
-        return flags(Q, arm_bits(targets, Q, robot, NAME))
-    out = np.zeros((len(targets), 2), dtype=np.int64)
-    need: list[int] = []
-    for i, t in enumerate(targets):
+    """(M, 2) FL1, FL2 of Cartesian targets: their ``config['fl1'/'fl2']``, else from q and the arm bits."""
+    def given(i: int, t: pg.Target) -> tuple[int, int] | None:
         c = t.config or {}
-        if "fl1" in c and "fl2" in c:
-            out[i] = (int(c["fl1"]), int(c["fl2"]))
-        else:
-            need.append(i)
-    if need:
-        out[need] = flags(Q[need], arm_bits([targets[i] for i in need], Q[need], robot, NAME))
-    return out
+        return (int(c["fl1"]), int(c["fl2"])) if "fl1" in c and "fl2" in c else None
+
+    got = given_or_derived(targets, Q, robot, NAME, "fl1", given, flags)
+    return np.asarray(got, dtype=np.int64).reshape(len(targets), 2)
 
 
 def _vals(V: NDArray[np.float64]) -> str:
@@ -80,7 +71,7 @@ def _vals(V: NDArray[np.float64]) -> str:
 
 
 @no_gc
-def write(program: pg.Program, *, robot: Any = None, max_moves: int = 2000, override: float = 100.0) -> PostOutput:
+def write(program: pg.Program, *, robot: Any = None, max_moves: int = _MAX_MOVES, override: float = 100.0) -> PostOutput:
     """Write ``program`` as MELFA-BASIC programs: ``{"<NAME>.prg": text, ...}`` plus notes.
 
     Parameters
@@ -117,7 +108,7 @@ def write(program: pg.Program, *, robot: Any = None, max_moves: int = 2000, over
 class _Writer(Emitter):
     """MELFA-BASIC programs: numbered steps, one method per instruction, the position variables after ``End``."""
 
-    LABEL = NAME
+    LABEL, LIMITS = LANGUAGE.label, LANGUAGE.limits
     CALL = 'CallP "{}"'
     COMMENT = ("' {}", _TEXT_LEN, "")
     WAIT = ("Dly {}", 2)
@@ -288,8 +279,8 @@ def _program(fname: str, text: str) -> tuple[list[str], dict[str, Any], list[str
     every step stands (``<file> line <n>``)."""
     steps: list[str] = []
     where: list[str] = []
-    pdefs: list[tuple[str, str, str, str]] = []
-    jdefs: list[tuple[str, str]] = []
+    pdefs: list[tuple[str, ...]] = []
+    jdefs: list[tuple[str, ...]] = []
     last = 0
     for n, ln in enumerate(text.splitlines(), 1):
         if ln[:1] == "P":
@@ -344,6 +335,7 @@ class _Reader:
         self.speeds: dict[tuple[str, float], pg.Speed] = {}
         self.zones: dict[float, pg.Zone] = {0.0: pg.FINE}
         self.comments: list[str] = []
+        self.cache: dict[str, pg.Target | pg.JointTarget] = {}
 
     def target(self, nm: str) -> Any:
         t = self.cache.get(nm)

@@ -21,18 +21,22 @@ from robsim import program as pg
 from robsim import spatial
 from robsim.errors import InputError
 from robsim.post import PostOutput
-from robsim.post._common import Namer, Num, Str, arm_bits, no_gc, table
+from robsim.post._common import Namer, Num, Str, given_or_derived, no_gc, table
 from robsim.post._emit import Emitter, nearest_turn
+from robsim.post._language import Language, Limits
 from robsim.post._read import not_read, unknown_routine
+from robsim.robots import flags
 
-NAME = "staubli"
-EXTENSIONS = (".pjx", ".dtx", ".pgx")
+_MAX_NAME = 15
+_MAX_MOVES = 2000
+LANGUAGE = Language(name="staubli", label="staubli", extensions=(".pjx", ".dtx", ".pgx"), brand="staubli",
+                    default_for=("staubli",), limits=Limits(name_length=_MAX_NAME, moves=_MAX_MOVES), module=__name__)
+NAME, EXTENSIONS = LANGUAGE.name, LANGUAGE.extensions
 
 _NS_PJX = "http://www.staubli.com/robotics/VAL3/Project/3"
 _NS_DTX = "http://www.staubli.com/robotics/VAL3/Data/2"
 _NS_PGX = "http://www.staubli.com/robotics/VAL3/Program/2"
 _XSI = "http://www.w3.org/2001/XMLSchema-instance"
-_MAX_NAME = 15
 _RESERVED = (
     "begin end if then else endIf while do until endWhile for to step endFor switch case default endSwitch "
     "call return and or xor not true false num bool string dio aio sio point joint tool frame trsf config mdesc "
@@ -46,34 +50,23 @@ def configs(Q: NDArray[np.float64], bits: NDArray[np.int64]) -> list[tuple[str, 
     """(shoulder, elbow, wrist) VAL3 config of joint solutions ``Q`` (M, n) rad and arm bits (M, 3).
 
     ``righty`` for a wrist centre in front of the J1 axis (shoulder bit 0), as
-    ``robsim.robots.Robot.brand_config`` (the open RoboDK VAL3 post maps it the other way round);
+    ``robsim.robots.flags`` (the open RoboDK VAL3 post maps it the other way round);
     ``epositive`` / ``wpositive`` for joint 3 / joint 5 >= 0.
     """
-    Q = np.asarray(Q, dtype=np.float64)
-    s = np.where(np.asarray(bits)[:, 0] == 0, "righty", "lefty").tolist()
-    e = np.where(Q[:, 2] >= 0.0, "epositive", "enegative").tolist()
-    w = np.where(Q[:, 4] >= 0.0, "wpositive", "wnegative").tolist()
-    return list(zip(s, e, w, strict=True))
+    f = flags.compute(LANGUAGE.brand, Q, bits)
+    return list(zip(f["shoulder"].tolist(), f["elbow"].tolist(), f["wrist"].tolist(), strict=True))
 
 
 def _target_configs(targets: list[pg.Target], Q: NDArray[np.float64], robot: Any) -> list[tuple[str, str, str]]:
-    if not any("shoulder" in (t.config or {}) for t in targets):  # flags to derive for every target
-        return configs(Q, arm_bits(targets, Q, robot, NAME))
-    out: list[tuple[str, str, str] | None] = []
-    need: list[int] = []
-    for t in targets:
+    """(shoulder, elbow, wrist) of Cartesian targets: their own words, else from q and the arm bits."""
+    def given(i: int, t: pg.Target) -> tuple[str, str, str] | None:
         c = t.config or {}
         if c.get("shoulder") in ("lefty", "righty") and c.get("elbow") in ("epositive", "enegative") \
                 and c.get("wrist") in ("wpositive", "wnegative"):
-            out.append((c["shoulder"], c["elbow"], c["wrist"]))
-        else:
-            out.append(None)
-            need.append(len(out) - 1)
-    if need:
-        got = configs(Q[need], arm_bits([targets[i] for i in need], Q[need], robot, NAME))
-        for i, g in zip(need, got, strict=True):
-            out[i] = g
-    return [c for c in out if c is not None]
+            return c["shoulder"], c["elbow"], c["wrist"]
+        return None
+
+    return list(given_or_derived(targets, Q, robot, NAME, "shoulder", given, configs))
 
 
 def _xml_header(root: str, ns: str, xsi: bool) -> str:
@@ -86,7 +79,7 @@ def _code_safe(text: str) -> str:
 
 
 @no_gc
-def write(program: pg.Program, *, robot: Any = None, max_moves: int = 2000, version: str = "s7.3.1",
+def write(program: pg.Program, *, robot: Any = None, max_moves: int = _MAX_MOVES, version: str = "s7.3.1",
           dio_links: Mapping[int, str] | None = None, din_links: Mapping[int, str] | None = None,
           accel: float = 100.0, joint_moves: str = "joint") -> PostOutput:
     """Write ``program`` as a VAL3 application folder: ``{"<APP>/<file>": text}`` plus notes.
@@ -95,9 +88,9 @@ def write(program: pg.Program, *, robot: Any = None, max_moves: int = 2000, vers
     ----------
     program : Program
     robot : robsim.robots.Robot, optional
-        For shoulder flags missing on targets.
+        Gives the shoulder word of a point whose target lacks it (its arm bits).
     max_moves : int
-        Moves per program before it is split into sub-programs.
+        Longest program (moves); ``start`` calls the sub-programs of a longer one in order.
     version : str
         ``Parameters version`` of the project (VAL3 version of the controller).
     dio_links, din_links : mapping port -> link, optional
@@ -152,7 +145,7 @@ class _Writer(Emitter):
     """VAL3 programs and their data: targets batched, one method per instruction, ``waitEndMove()``
     before I/O (motion commands only queue the motion)."""
 
-    LABEL = NAME
+    LABEL, LIMITS = LANGUAGE.label, LANGUAGE.limits
     INDENT = "  "
     CALL = "call {}()"
     COMMENT = ("// {}", 120, "")
@@ -605,8 +598,9 @@ class _Reader:
         out: list[Any] = []
         if not lines or lines[0] != "begin" or lines[-1] != "end":
             raise InputError(f"staubli: program {pname!r} must be 'begin' ... 'end'.")
-        built, cache = self.built, {}
-        self.fast_cache: dict[tuple[str, str, str], tuple[Any, pg.Speed, pg.Zone, str]] = cache
+        built = self.built
+        cache: dict[tuple[str, str, str], tuple[Any, pg.Speed, pg.Zone, str]] = {}
+        self.fast_cache = cache
         for k, ln in enumerate(lines[1:-1], 1):
             f = _FAST.match(ln)
             if f is not None:  # nTraj=movel(pPoint[12],tTool,mDesc[3]): one match, no splitting

@@ -19,17 +19,19 @@ from robsim.errors import InputError
 from robsim.post import PostOutput
 from robsim.post._common import Namer, Num, Str, collect_targets, fmt, no_gc, table
 from robsim.post._emit import Emitter, check_program
+from robsim.post._language import Language, Limits
 from robsim.post._read import ToolSetting, floats, not_read
 
-NAME = "ur"
-EXTENSIONS = (".script",)
+MAX_ID = 63
+LANGUAGE = Language(name="ur", label="URScript", extensions=(".script",), brand="ur", default_for=("ur",),
+                    limits=Limits(name_length=MAX_ID, outputs=(0, 7), inputs=(0, 7)), module=__name__)
+NAME, EXTENSIONS = LANGUAGE.name, LANGUAGE.extensions
 JOINT_SPEED_SAFE = math.radians(120.0)
 """rad/s that a joint-speed fraction of 1 is written as when no robot is given: the slowest joint
 limit of any UR (base and shoulder of the UR10(e), UR16e, UR20 and UR30, 120 deg/s; UR's ROS 2
 description, config/<model>/joint_limits.yaml)."""
 ACC_J = 1.4
 ACC_L = 1.2
-MAX_ID = 63
 _SPEED_HEAD = "RobSim: movej v = fraction x "
 KEYWORDS = ("def end if elif else while for return global thread run kill not and or True False halt break "
             "continue sync sleep pi p local join").split()
@@ -164,13 +166,12 @@ def write(program: pg.Program, *, robot: Any = None, **options: Any) -> PostOutp
 class _Writer(Emitter):
     """URScript statements: moves formatted in bulk, one method per instruction."""
 
-    LABEL = "URScript"
+    LABEL, LIMITS = LANGUAGE.label, LANGUAGE.limits
     CALL = "{}()"
     COMMENT = ("# {}", 120, "")
     MODAL = ("tool",)
     WAIT = ("sleep({})", 3)
     DELAY_NOTE = "URScript: a SetDO delay is written as sleep() before the output."
-    PORTS = (0, 7)
     PORT_NAME = "standard digital I/O number"
     OUTPUT = ("set_standard_digital_out({0}, {1})", ("False", "True"))
     INPUT = ("while get_standard_digital_in({0}) != {1}:\n  sync()\nend", ("False", "True"))
@@ -281,6 +282,7 @@ class _Writer(Emitter):
             pe = _pcols(Xe[sel])
             tail = [", a=", f"{ACC_J if k in (pg.MOVE_A, pg.MOVE_J) else ACC_L}", ", v=",
                     Num((vj if k in (pg.MOVE_A, pg.MOVE_J) else vl)[sel], 6), ", r=", Num(r[sel], 6)]
+            parts: list[Any]
             if k == pg.MOVE_A:
                 parts = [ind, "movej(", *sub, *tail, ")\n"]
             elif k == pg.MOVE_J:

@@ -11,6 +11,7 @@ import math
 import re
 import textwrap
 from collections.abc import Callable, Mapping, Sequence
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -21,12 +22,19 @@ from robsim import spatial
 from robsim.errors import InputError
 from robsim.post import PostOutput
 from robsim.post import _jbi as jbi
-from robsim.post._common import Namer, Num, arm_bits, no_gc, safe_text, table
+from robsim.post._common import Namer, Num, given_or_derived, no_gc, safe_text, table
 from robsim.post._emit import Emitter, one_of, targets_of
+from robsim.post._language import Capabilities, Language, Limits
 from robsim.post._read import floats, memo, not_read, unknown_routine
+from robsim.robots import flags
 
-NAME = "yaskawa"
-EXTENSIONS = (".jbi",)
+LANGUAGE = Language(
+    name="yaskawa", label="yaskawa", extensions=(".jbi",), brand="yaskawa", default_for=("yaskawa",),
+    limits=Limits(name_length=32),  # the YRC1000's job names; see _CONTROLLERS
+    capabilities=Capabilities(joint_moves_as_points=(
+        "with RCONF (no documented pulses per degree for this robot; see robsim.post.yaskawa pulses_per_degree)")),
+    module=__name__)
+NAME, EXTENSIONS = LANGUAGE.name, LANGUAGE.extensions
 
 _CONTROLLERS = {"NX100": (8, 6), "DX100": (32, 24), "DX200": (32, 24), "FS100": (32, 24), "YRC1000": (32, 24)}
 """Controller -> (job name length, RCONF field count); §2.5 of the reference."""
@@ -47,31 +55,23 @@ def rconf(q: NDArray[np.float64], bits: NDArray[np.int64]) -> NDArray[np.int64]:
     ``l`` 0 Flip / 1 No-flip (``1 - wrist bit``; the Yaskawa sample's home pose, B = -90 deg, reads
     ``RCONF 1,...``), ``m`` the elbow bit (1 lower arm), ``n`` the shoulder bit (1 rear),
     ``o, p, q`` = 1 when |R|, |T|, |S| >= 180 deg (they pick the 360-degree turn of those axes).
-    The same rule as ``robsim.robots.Robot.brand_config``.
+    The rule of ``robsim.robots.flags`` (the one ``Robot.brand_config`` uses).
     """
-    d = np.abs(np.degrees(np.asarray(q, dtype=np.float64))) >= 180.0
-    b = np.asarray(bits, dtype=np.int64)
-    return np.stack([1 - b[:, 2], b[:, 1], b[:, 0], d[:, 3], d[:, 5], d[:, 0]], axis=1).astype(np.int64)
+    return flags.compute(LANGUAGE.brand, q, bits)["rconf"]
 
 
 def _target_rconf(targets: Sequence[pg.Target], Q: NDArray[np.float64], robot: Any) -> NDArray[np.int64]:
     """(M, 6) RCONF of Cartesian targets: their ``config['rconf']``, else from q and the arm bits."""
-    if not any("rconf" in (t.config or {}) for t in targets):  # flags to derive for every target
-        return rconf(Q, arm_bits(targets, Q, robot, NAME))
-    out = np.zeros((len(targets), 6), dtype=np.int64)
-    need: list[int] = []
-    for i, t in enumerate(targets):
+    def given(i: int, t: pg.Target) -> list[int] | None:
         rc = t.config.get("rconf") if t.config else None
         if rc is None:
-            need.append(i)
-            continue
+            return None
         r = [int(v) for v in rc]
         if len(r) < 6 or any(v not in (0, 1) for v in r[:6]):
             raise InputError(f"yaskawa: target {t.name or i!r} has RCONF {rc!r}; expected six 0/1 fields.")
-        out[i] = r[:6]
-    if need:
-        out[need] = rconf(Q[need], arm_bits([targets[i] for i in need], Q[need], robot, NAME))
-    return out
+        return r[:6]
+
+    return np.asarray(given_or_derived(targets, Q, robot, NAME, "rconf", given, rconf), dtype=np.int64).reshape(-1, 6)
 
 
 # --------------------------------------------------------------------------------------------
@@ -166,10 +166,13 @@ class _Writer(Emitter):
     """INFORM jobs: every point of the program batched, one method per instruction, a job split into
     sub-jobs where it grows past ``max_lines``."""
 
-    LABEL = NAME
+    LABEL, LIMITS = LANGUAGE.label, LANGUAGE.limits
     CALL = "CALL JOB:{}"
     WAIT = ("TIMER T={}", 2)
     OUTPUT = ("DOUT OT#({2}) {1}", ("OFF", "ON"))
+    speed_unit: str  # write()'s settings, set before the jobs are made
+    pl_tab: tuple[float, ...]
+    max_lines: int
 
     def __init__(self, program: pg.Program, robot: Any, notes: list[str], ppd: NDArray[np.float64] | None,
                  cartesian: str) -> None:
@@ -435,6 +438,10 @@ class _Reader:
     def tool_name(self, n: int) -> str:
         return memo(self.tools, n, lambda: pg.Tool(f"tool{n}")).name
 
+    def frame_names(self, state: tuple[str, int, int, tuple[int, ...]]) -> tuple[str, str | None]:
+        """The tool and the user frame of the points after the header ``state`` (postype, user, tool, rconf)."""
+        return self.tool_name(state[2]), self.user_name(state[1] if state[0] == "USER" else 0)
+
     def user_name(self, n: int) -> str | None:
         return memo(self.users, n, lambda: pg.WorkObject(f"user{n}")).name if n > 0 else None
 
@@ -477,9 +484,7 @@ class _Reader:
         self.by_c_int = dict(zip(job.idx, range(n), strict=True))
         self.by_c = {f"C{c:05d}": i for c, i in self.by_c_int.items()}
         fr_cache: dict[tuple[str, int, int], tuple[str, str | None]] = {}
-        self.frames = [memo(fr_cache, st[:3], lambda st=st: (self.tool_name(st[2]),
-                                                             self.user_name(st[1] if st[0] == "USER" else 0)))
-                       for st in job.state]
+        self.frames = [memo(fr_cache, st[:3], partial(self.frame_names, st)) for st in job.state]
         self.sz_text: dict[str, tuple[pg.Speed, pg.Zone]] = {}
         out: list[Any] = []
         self.k = 0
