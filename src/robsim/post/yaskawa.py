@@ -28,16 +28,16 @@ from robsim.post._language import Capabilities, Language, Limits
 from robsim.post._read import floats, memo, not_read, unknown_routine
 from robsim.robots import flags
 
+_CONTROLLERS = {"NX100": (8, 6), "DX100": (32, 24), "DX200": (32, 24), "FS100": (32, 24), "YRC1000": (32, 24)}
+"""Controller -> (job name length, RCONF field count): the NX100 / DX100 job data format, ``docs/post/yaskawa.md``."""
+
 LANGUAGE = Language(
     name="yaskawa", label="yaskawa", extensions=(".jbi",), brand="yaskawa", default_for=("yaskawa",),
-    limits=Limits(name_length=32),  # the YRC1000's job names; see _CONTROLLERS
+    limits=Limits(name_length=_CONTROLLERS["YRC1000"][0]),  # write()'s default controller
     capabilities=Capabilities(joint_moves_as_points=(
         "with RCONF (no documented pulses per degree for this robot; see robsim.post.yaskawa pulses_per_degree)")),
     module=__name__)
 NAME, EXTENSIONS = LANGUAGE.name, LANGUAGE.extensions
-
-_CONTROLLERS = {"NX100": (8, 6), "DX100": (32, 24), "DX200": (32, 24), "FS100": (32, 24), "YRC1000": (32, 24)}
-"""Controller -> (job name length, RCONF field count); §2.5 of the reference."""
 
 _PL_DEFAULT_MM = (1.0, 2.0, 5.0, 10.0, 25.0, 50.0, 100.0, 200.0)
 """RobSim's default blend radius of PL1..PL8 in mm (an assumption; set the controller's values)."""
