@@ -154,8 +154,8 @@ def read_files(paths: str | os.PathLike[str] | Iterable[str | os.PathLike[str]],
                 files[p.relative_to(root).as_posix()] = p.read_text(encoding="utf-8")
     else:
         plist = [paths] if isinstance(paths, (str, os.PathLike)) else list(paths)
-        for p in plist:
-            pp = Path(p)
+        for given in plist:
+            pp = Path(given)
             if not pp.is_file():
                 raise InputError(f"program file {str(pp)!r} does not exist.")
             files[pp.name] = pp.read_text(encoding="utf-8")

@@ -16,9 +16,8 @@ the value within half a unit of the last digit.
 
 from __future__ import annotations
 
-import math
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -29,7 +28,7 @@ from robsim.errors import InputError
 from robsim.post._language import registry
 from robsim.program import no_gc  # the posts pause the GC the way the program builder does
 
-__all__ = ["no_gc", "Num", "Int", "Str", "table", "fmt", "Namer", "safe_text", "parse_floats", "quadrant", "check_range",
+__all__ = ["no_gc", "Num", "Int", "Str", "table", "fmt", "Namer", "safe_text", "parse_floats", "check_range", "given_or_derived",
            "target_configs", "arm_bits"]
 
 
@@ -193,6 +192,17 @@ class Namer:
         for s in names:
             self.used.add(self._key(s))
 
+    def next(self, prefix: str) -> str:
+        """The first free ``<prefix><k>`` after the last one this namer gave for ``prefix``; now taken."""
+        k, used, ci = self.counters.get(prefix, 0) + 1, self.used, self.ci
+        s = f"{prefix}{k}"
+        while (s.lower() if ci else s) in used:
+            k += 1
+            s = f"{prefix}{k}"
+        self.counters[prefix] = k
+        used.add(s.lower() if ci else s)
+        return s
+
     def legal(self, name: str, what: str, *, prefix: str = "x", key: Any = None) -> str:
         """The legal, unique identifier for ``name``.
 
@@ -258,11 +268,6 @@ def parse_floats(text: str, what: str, count: int | None = None) -> NDArray[np.f
     if count is not None and a.size != count:
         raise InputError(f"{what}: expected {count} numbers, found {a.size}.")
     return a
-
-
-def quadrant(q: ArrayLike) -> NDArray[np.int64]:
-    """ABB quadrant numbers ``floor(q / 90 deg)`` of joint values (rad), robust to 1e-9 rad noise."""
-    return np.floor(np.asarray(q, dtype=np.float64) / (math.pi / 2) + 1e-9).astype(np.int64)
 
 
 def check_range(values: ArrayLike, lo: float, hi: float, what: str) -> None:
@@ -452,6 +457,27 @@ def chunks(instructions: Sequence[Any], max_moves: int) -> list[list[Any]]:
             n += 1
         parts[-1].append(ins)
     return parts
+
+
+def given_or_derived(targets: Sequence[Any], Q: NDArray[np.float64], robot: Any, lang: str, key: str,
+                     given: Callable[[int, Any], Any], derive: Callable[[NDArray[np.float64], NDArray[np.int64]], Any]
+                     ) -> Any:
+    """The configuration flags a language writes for each target, in the target order.
+
+    ``given(i, target)`` reads the flags a target carries (None where it has none); the flags of
+    the others come from one ``derive(Q, bits)`` call with their joint values ``Q`` (K, n) rad and
+    their :func:`arm_bits` (K, 3). When no target has ``config[key]``, ``derive``'s result for all
+    of them is returned as it is; otherwise a list.
+    """
+    if not any(key in (t.config or {}) for t in targets):  # the usual case: flags to derive for every target
+        return derive(Q, arm_bits(targets, Q, robot, lang))
+    out = [given(i, t) for i, t in enumerate(targets)]
+    need = [i for i, v in enumerate(out) if v is None]
+    if need:
+        got = derive(Q[need], arm_bits([targets[i] for i in need], Q[need], robot, lang))
+        for i, g in zip(need, got, strict=True):
+            out[i] = g
+    return out
 
 
 def arm_bits(targets: Sequence[Any], Q: NDArray[np.float64], robot: Any, lang: str) -> NDArray[np.int64]:
