@@ -1,4 +1,4 @@
-"""robsim.calibrate.yamledit: the round-trip editor on its own (it knows YAML and poses only)."""
+"""robsim.cell.yamledit: the round-trip editor on its own (it knows YAML and poses only)."""
 
 from __future__ import annotations
 
@@ -9,19 +9,26 @@ import numpy as np
 import pytest
 
 from robsim import spatial
-from robsim.calibrate import yamledit
+from robsim.cell import yamledit
 from robsim.errors import InputError
 
 SRC = Path(yamledit.__file__)
 
 
 def test_the_editor_imports_nothing_of_calibration() -> None:
-    """So it can move beside the cell-file code as it is."""
+    """It lives beside the cell-file code and knows YAML and poses only."""
     tree = ast.parse(SRC.read_text())
     mods = {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)} | {
         a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
     assert not [m for m in mods if m and m.startswith("robsim.calibrate")]
     assert {m for m in mods if m and m.startswith("robsim")} == {"robsim", "robsim._io", "robsim.errors"}
+
+
+def test_the_old_calibrate_path_still_imports_the_editor() -> None:
+    from robsim.calibrate import yamledit as old
+
+    assert old.__all__ and all(getattr(old, n) is getattr(yamledit, n) for n in old.__all__)
+    assert len(old.__all__) == 9
 
 
 def test_replace_append_and_record_keep_every_other_byte() -> None:

@@ -16,32 +16,55 @@ Subpackages are imported on first use, so ``import robsim`` stays light and heav
 from __future__ import annotations
 
 import importlib
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from robsim.errors import InputError, RobSimError
 
+if TYPE_CHECKING:  # the type checker sees every submodule; at run time they load on first use
+    from robsim import (
+        cad,
+        calibrate,
+        cell,
+        collision,
+        controller,
+        dynamics,
+        errors,
+        motion,
+        path,
+        pipeline,
+        post,
+        program,
+        robots,
+        spatial,
+        vc,
+        viewer,
+    )
+
 __version__ = "0.1.0"
 
-_SUBMODULES = {
-    "spatial",
-    "errors",
-    "robots",
+__all__ = [
+    "InputError",
+    "RobSimError",
+    "__version__",
     "cad",
-    "path",
-    "cell",
-    "motion",
-    "dynamics",
-    "collision",
     "calibrate",
-    "program",
-    "post",
-    "vc",
+    "cell",
+    "collision",
     "controller",
-    "viewer",
+    "dynamics",
+    "errors",
+    "motion",
+    "path",
     "pipeline",
-}
+    "post",
+    "program",
+    "robots",
+    "spatial",
+    "vc",
+    "viewer",
+]
 
-__all__ = ["InputError", "RobSimError", "__version__", *sorted(_SUBMODULES)]
+_SUBMODULES = frozenset(__all__[3:])
 
 
 def __getattr__(name: str) -> Any:

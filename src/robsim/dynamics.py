@@ -24,15 +24,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from robsim import spatial
 from robsim.errors import InputError
+from robsim.spatial import FloatArray
 
-FloatArray = NDArray[np.float64]
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = ["Inertias", "DynamicsModel", "build_model", "inverse_dynamics", "newton_euler", "torque_check", "Torques"]
 
@@ -152,7 +154,7 @@ def _frame_on_axis(p: FloatArray, z: FloatArray) -> FloatArray:
 
 
 def build_model(
-    robot: Any,
+    robot: Robot,
     *,
     payload_mass: float = 0.0,
     payload_com: ArrayLike = (0.0, 0.0, 0.0),
@@ -403,7 +405,7 @@ def newton_euler(model: DynamicsModel, q: ArrayLike, qd: ArrayLike, qdd: ArrayLi
     return tau
 
 
-def trajectory_torques(robot: Any, traj: Any, *, payload_mass: float = 0.0,
+def trajectory_torques(robot: Robot, traj: Any, *, payload_mass: float = 0.0,
                        payload_com: ArrayLike = (0.0, 0.0, 0.0)) -> Torques | None:
     """Joint torques along a timed trajectory (``t``, ``q``, ``qd``, ``qdd``: a ``robsim.motion``
     Trajectory) with a payload at the flange (kg; centre of mass in the flange frame, m); None

@@ -39,7 +39,7 @@ import time
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -47,6 +47,9 @@ from robsim import spatial as sp
 from robsim._io import write_atomic
 from robsim._output import MIN_FREE_BYTES, OUTPUT_PATTERNS, OutputFolder
 from robsim.errors import InputError
+
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = ["JobResult", "run", "reduce_poses", "plan_settings", "DEFAULT_LANGUAGE", "EXIT_OK", "EXIT_INPUT",
            "EXIT_UNSAFE", "OUTPUT_PATTERNS", "MIN_FREE_BYTES"]
@@ -95,7 +98,7 @@ class JobResult:
     """What one run produced: the plan, the program, the files and the summary."""
 
     cell: Any
-    robot: Any
+    robot: Robot
     plan: Any
     trajectory: Any
     program: Any
@@ -161,7 +164,7 @@ def reduce_poses(X: np.ndarray, *, keep: np.ndarray | None = None, pos_tol: floa
 # the program from the plan
 
 
-def _program_from_plan(cell: Any, robot: Any, seq: Any, paths: list[Any], *, lang: str) -> tuple[Any, list[str]]:
+def _program_from_plan(cell: Any, robot: Robot, seq: Any, paths: list[Any], *, lang: str) -> tuple[Any, list[str]]:
     """The robot program of a planned sequence (see the module docstring, step 5)."""
     from robsim import post
     from robsim import program as pg
@@ -179,7 +182,7 @@ def _program_from_plan(cell: Any, robot: Any, seq: Any, paths: list[Any], *, lan
     motion: list[str] = []
     speeds: list[Any] = []
     zones: list[Any] = []
-    names: list[str] = []
+    names: list[str | None] = []
     events: list[tuple[int, Any]] = []
 
     # joint moves: the planner timed them at full joint speed; controllers that also cap the TCP
@@ -261,7 +264,7 @@ def _ident(text: str) -> str:
 # read-back proof
 
 
-def _readback(program: Any, files: dict[str, str], lang: str, robot: Any) -> dict[str, Any]:
+def _readback(program: Any, files: dict[str, str], lang: str, robot: Robot) -> dict[str, Any]:
     """Read the written text back, run it on the virtual controller, compare with the plan."""
     from robsim import post, vc
 
@@ -418,7 +421,10 @@ def _job(cell_file: Path, cell: Any, folder: OutputFolder, *, brand: str | None,
     job_suggestions = _suggestions(cell, seq, paths, tool_paths, world, settings, messages, stage)
 
     written: dict[str, str] = {}
-    program, files, readback, notes = None, [], {}, []
+    files: list[Path] = []
+    readback: dict[str, Any] = {}
+    notes: list[str] = []
+    program = None
     if safe or force:
         program, written, files, readback, notes = _write_program(cell, seq, paths, lang, folder, stage)
         if not safe:
@@ -442,7 +448,7 @@ def _job(cell_file: Path, cell: Any, folder: OutputFolder, *, brand: str | None,
                      program_text=written, collisions=check)
 
 
-def _language(robot: Any, brand: str | None) -> str:
+def _language(robot: Robot, brand: str | None) -> str:
     """The controller language of a run: ``brand`` (``--brand``) or the robot brand's default."""
     from robsim import post
 
@@ -576,7 +582,7 @@ def _changed_keys(cell: Any, changed: Any) -> list[str]:
 
 
 def _forced_warning(seq: Any, worst: str, check: Any) -> str:
-    bad = {}
+    bad: dict[str, int] = {}
     for p in seq.plans:
         for k, v in p.counts().items():
             if k != "ok" and v:
@@ -592,7 +598,7 @@ def _forced_warning(seq: Any, worst: str, check: Any) -> str:
             "check every flagged point before running it")
 
 
-def _summary(cell_file: Path, cell: Any, robot: Any, seq: Any, paths: list[Any], lang: str, out: Path,
+def _summary(cell_file: Path, cell: Any, robot: Robot, seq: Any, paths: list[Any], lang: str, out: Path,
              files: list[Path], readback: dict[str, Any], worst: str, force: bool, version: str, check: Any,
              report: bool, warnings: list[str], job_suggestions: list[Any], settings: Any) -> dict[str, Any]:
     from robsim.motion.solve import STATUSES

@@ -53,6 +53,7 @@ from numpy.typing import ArrayLike, NDArray
 from robsim.errors import InputError
 
 FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
 
 __all__ = [
     "as_poses",

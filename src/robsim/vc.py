@@ -37,19 +37,21 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numpy.typing import NDArray
 
 from robsim import spatial as sp
 from robsim.errors import InputError
 from robsim.program import JointTarget, MoveC, MoveJ, MoveL, Program, SyncMotion
 from robsim.robots import flags
+from robsim.spatial import FloatArray
+
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = ["VCResult", "run", "resolve", "CONFIG_KEYS", "LOOKAHEAD"]  # noqa: F822 - both from __getattr__
 
-FloatArray = NDArray[np.float64]
 
 _TWO_PI = 2 * math.pi
 
@@ -102,7 +104,7 @@ class VCResult:
 
 def _equivalents(Q: FloatArray, limits: FloatArray) -> FloatArray:
     """All 2*pi-equivalents inside the limits of the rows of ``Q`` (B, n) -> (C, n)."""
-    out = []
+    out: list[tuple[float, ...]] = []
     lo, hi = limits[:, 0] - 1e-9, limits[:, 1] + 1e-9
     for row in Q:
         opts = []
@@ -126,7 +128,7 @@ def _same(a: Any, b: Any) -> bool:
     return int(a) == int(b)
 
 
-def resolve(robot: Any, X_BF: FloatArray, config: dict[str, Any], q_current: FloatArray, brand: str | None = None
+def resolve(robot: Robot, X_BF: FloatArray, config: dict[str, Any], q_current: FloatArray, brand: str | None = None
             ) -> tuple[FloatArray, bool]:
     """Joint solution for flange pose ``X_BF`` (4, 4) honouring ``config``; see the module docstring.
 
@@ -160,7 +162,7 @@ def resolve(robot: Any, X_BF: FloatArray, config: dict[str, Any], q_current: Flo
     return pool[int(np.argmin(d))], honoured
 
 
-def _track(robot: Any, X_BF: FloatArray, q0: FloatArray) -> FloatArray:
+def _track(robot: Robot, X_BF: FloatArray, q0: FloatArray) -> FloatArray:
     """Follow the IK branch of ``q0`` along flange poses (K, 4, 4) -> joints (K, n) (NaN when lost).
 
     At every sample the solution nearest the previous one is taken (each joint's 2*pi-equivalent
@@ -205,7 +207,7 @@ def _arc(X0: FloatArray, Xv: FloatArray, X1: FloatArray, s: FloatArray) -> Float
     return X
 
 
-def run(program: Program, robot: Any, *, q_start: Any = None, path: bool = False,
+def run(program: Program, robot: Robot, *, q_start: Any = None, path: bool = False,
         track_step: float = 0.005, track_angle: float = math.radians(2.0)) -> VCResult:
     """Execute ``program`` on ``robot`` and return the TCP and joints at every target.
 
@@ -278,7 +280,7 @@ def __getattr__(name: str) -> Any:
 class _Execution:
     """The rows the virtual controller records while it runs one program (see :func:`run`)."""
 
-    def __init__(self, robot: Any, program: Program, brand: str | None, path: bool, track_step: float,
+    def __init__(self, robot: Robot, program: Program, brand: str | None, path: bool, track_step: float,
                  track_angle: float) -> None:
         self.robot, self.brand, self.path = robot, brand, path
         self.track_step, self.track_angle = track_step, track_angle
@@ -317,7 +319,7 @@ class _Execution:
         """A joint move from ``q``: the joints reached."""
         X_FT, X_BO = self.frames(ins)
         t = ins.target
-        if type(t) is JointTarget:
+        if isinstance(t, JointTarget):
             q1, st, Xp, kind = np.asarray(t.q, dtype=np.float64), "ok", None, "A"
         else:
             Xp = X_BO @ t.X
@@ -384,7 +386,7 @@ class _Execution:
         return res
 
 
-def _check(robot: Any, q: FloatArray, config: dict[str, Any], brand: str | None = None) -> str:
+def _check(robot: Robot, q: FloatArray, config: dict[str, Any], brand: str | None = None) -> str:
     if not np.all(np.isfinite(q)):
         return "unreachable"
     keys = _flag_keys(robot, config, brand)
@@ -393,7 +395,7 @@ def _check(robot: Any, q: FloatArray, config: dict[str, Any], brand: str | None 
     return "ok" if _matches(robot, q, config, keys, brand) else "config"
 
 
-def _flag_keys(robot: Any, config: dict[str, Any], brand: str | None) -> list[str]:
+def _flag_keys(robot: Robot, config: dict[str, Any], brand: str | None) -> list[str]:
     """The keys of ``config`` that the flag rule of ``brand`` (default the robot's) gives."""
     b = brand if brand is not None else getattr(robot, "brand", None)
     return [k for k in flags.keys(b) if k in config] if flags.known(b) else []
@@ -402,7 +404,7 @@ def _flag_keys(robot: Any, config: dict[str, Any], brand: str | None) -> list[st
 _EPS = 2e-5  # rad (0.001 deg, above the joint noise of text-rounded poses): boundary tolerance
 
 
-def _matches(robot: Any, q: FloatArray, config: dict[str, Any], keys: list[str], brand: str | None = None) -> bool:
+def _matches(robot: Robot, q: FloatArray, config: dict[str, Any], keys: list[str], brand: str | None = None) -> bool:
     """Whether ``robot.brand_config`` of ``q`` (or of ``q`` nudged by +-2e-5 rad, for joints that sit
     on a quadrant, turn or sign boundary) carries the written flags ``config[keys]``."""
     for d in (0.0, _EPS, -_EPS):

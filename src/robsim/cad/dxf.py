@@ -13,12 +13,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
 from robsim.cad.workpiece import Edge, Workpiece
 from robsim.errors import InputError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["read"]
 
@@ -95,11 +93,11 @@ def read(path: str | Path, *, units: str | None = None, **_: Any) -> Workpiece:
         t = ent.dxftype()
         ext = _unit(_v(ent.dxf.get("extrusion", (0.0, 0.0, 1.0))))
         if t == "LINE":
-            a, b = _v(ent.dxf.start) * k, _v(ent.dxf.end) * k
-            L = float(np.linalg.norm(b - a))
+            p0, p1 = _v(ent.dxf.start) * k, _v(ent.dxf.end) * k
+            L = float(np.linalg.norm(p1 - p0))
             if L <= 0:
                 continue
-            geom = {"type": "line", "p": a, "d": (b - a) / L}
+            geom: dict[str, Any] = {"type": "line", "p": p0, "d": (p1 - p0) / L}
             kind, u0, u1, length = "line", 0.0, L, L
         elif t in ("ARC", "CIRCLE"):
             ocs = OCS(ext)
@@ -147,7 +145,7 @@ def read(path: str | Path, *, units: str | None = None, **_: Any) -> Workpiece:
             length = _spline_length(knots, poles, w, p)
             ext = _unit(_v(ent.dxf.get("extrusion", (0.0, 0.0, 1.0))))
         start, end = _endpoints(geom, u0, u1)
-        numbers = [length, u0, u1, start, end, ext, *(v for v in geom.values() if isinstance(v, (float, np.ndarray)))]
+        numbers: list[Any] = [length, u0, u1, start, end, ext, *(v for v in geom.values() if isinstance(v, (float, np.ndarray)))]
         if not all(np.isfinite(v).all() for v in numbers):
             raise InputError(f"{path}: {t} entity {ent.dxf.handle} has a coordinate or size that is not a finite number")
         if length <= 0:

@@ -22,8 +22,7 @@ from numpy.typing import NDArray
 
 from robsim.cad.workpiece import Edge, Face, Workpiece
 from robsim.errors import InputError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["read", "from_arrays"]
 

@@ -5,9 +5,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["surface_normals", "kernel_normals_on_edge", "pcurve_uv", "bspline_surface_normals"]
 

@@ -19,8 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from robsim.errors import InputError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 EDGE_KINDS = ("line", "arc", "circle", "ellipse", "bezier", "bspline", "other")
 
@@ -204,7 +203,7 @@ class Workpiece:
         self._fixed_mesh: Mesh | None = None
         if mesh_data is not None:
             V, T = mesh_data[0], mesh_data[1]
-            fid = mesh_data[2] if len(mesh_data) > 2 else np.full(len(T), -1, dtype=np.int64)  # type: ignore[misc]
+            fid = mesh_data[2] if len(mesh_data) > 2 else np.full(len(T), -1, dtype=np.int64)
             self._fixed_mesh = (V, T, fid)
 
     def __repr__(self) -> str:

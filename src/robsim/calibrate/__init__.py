@@ -4,7 +4,7 @@
 * :mod:`.frames`: a work object or the robot base from points (N-point best fit, 3-point method).
 * :mod:`.measurements`: measurement CSV files (points, pendant poses, joint values), bounded.
 * :mod:`.cellfile`: a result written into its cell-file key, in that key's frame.
-* :mod:`.yamledit`: the YAML round-trip editor that keeps every other byte of the file.
+* :mod:`robsim.cell.yamledit` (re-exported as ``.yamledit``): the YAML round-trip editor that keeps every other byte of the file.
 * :mod:`.figures`: the "nominal vs measured" data and HTML picture.
 
 SI units (m, rad) in every function; files hold mm and deg. Methods and error figures:
@@ -52,7 +52,7 @@ from robsim.calibrate.measurements import (
     read_text_file,
 )
 from robsim.calibrate.tcp import TcpCalibration, calibrate_tcp, flange_poses_from_joints, tcp_from_poses, tcp_points
-from robsim.calibrate.yamledit import pose_value_like, update_yaml_value, write_yaml_value, yaml_value
+from robsim.cell.yamledit import pose_value_like, update_yaml_value, write_yaml_value, yaml_value
 
 __all__ = [
     "tcp_from_poses",

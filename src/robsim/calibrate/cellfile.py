@@ -18,12 +18,12 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from robsim import spatial
 from robsim._io import write_atomic
 from robsim.calibrate.measurements import read_text_file
-from robsim.calibrate.yamledit import (
+from robsim.cell.yamledit import (
     check_plain_yaml,
     format_scalar,
     insert_comment,
@@ -33,8 +33,7 @@ from robsim.calibrate.yamledit import (
     yaml_value,
 )
 from robsim.errors import InputError, RobSimError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["CELL_POSE_KEYS", "NOMINAL_FRAMES", "MAX_CELL_BYTES", "CellWrite", "cell_pose_key", "key_parent_in_world",
            "cell_key_pose", "frame_value", "read_cell_for_write", "write_cell_pose", "check_fit_for_write",
@@ -175,7 +174,7 @@ def _like(old: Any, value: float, kind: Literal["length", "angle"], decimals: in
         from robsim.cell import Frame
 
         unit = m.group(2)
-        one = Frame(xyz=(f"1 {unit}", 0.0, 0.0)) if kind == "length" else Frame(rpy=(f"1 {unit}", 0.0, 0.0))
+        one = Frame.model_validate({"xyz" if kind == "length" else "rpy": (f"1 {unit}", 0.0, 0.0)})
         per_unit = one.xyz[0] if kind == "length" else one.rpy[0]  # type: ignore[index]
         d = decimals + max(0, math.ceil(math.log10(per_unit)))
         return f"{format_scalar(round(value / per_unit, d) + 0.0)} {unit}"

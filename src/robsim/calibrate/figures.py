@@ -18,8 +18,7 @@ from robsim._io import write_atomic
 from robsim.calibrate.frames import FrameFit
 from robsim.calibrate.tcp import TcpCalibration
 from robsim.errors import InputError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["ResidualData", "residual_data", "residual_figure", "write_residual_html"]
 

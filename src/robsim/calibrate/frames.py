@@ -16,8 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robsim.errors import InputError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["FrameFit", "ThreePointFrame", "fit_frame", "frame_from_points", "frame_from_three_points",
            "base_from_points"]

@@ -8,23 +8,24 @@ from __future__ import annotations
 
 import codecs
 import csv
-import math
 import os
 import re
 import stat
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from robsim import spatial
 from robsim.calibrate.tcp import flange_poses_from_joints, tcp_points
 from robsim.errors import InputError
+from robsim.spatial import FloatArray
 
-FloatArray = NDArray[np.float64]
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = ["Measurements", "read_measurements", "read_points_csv", "points_from_measurements", "pair_points",
            "native_flange", "angle_columns", "read_text_file", "MAX_CSV_BYTES", "MAX_ROWS", "MAX_COLUMNS",
@@ -58,9 +59,6 @@ _LETTERS: dict[Callable[..., Any], tuple[str, ...]] = {
     spatial.matrix_from_staubli_rxyz: ("rx", "ry", "rz"),
     spatial.matrix_from_kawasaki_oat: ("o", "a", "t"),
 }
-# A pendant whose flange frame is not tool0 (KUKA's $FLANGE has x out of the flange), by its
-# converter: the flange when no robot is named; a named robot's own X_FN wins (native_flange).
-_FLANGE: dict[Callable[..., Any], FloatArray] = {spatial.matrix_from_kuka_abc: spatial.pose(spatial.rot_y(-math.pi / 2))}
 
 
 def _letters(angle_set: str) -> tuple[str, ...] | None:
@@ -84,18 +82,24 @@ def angle_columns() -> dict[str, tuple[str, ...]]:
     return out
 
 
-def native_flange(brand: str | None, robot: Any = None) -> FloatArray:
+def native_flange(brand: str | None, robot: Robot | None = None) -> FloatArray:
     """``X_FN (4, 4)``: the native flange of a brand's pendant poses in RobSim's tool0 (z out).
 
     ``brand`` names an angle set of ``robsim.spatial.ANGLE_SETS`` (a pendant's). ``robot.X_FN``
-    when ``robot`` is of that brand, else the pendant's convention (KUKA's $FLANGE, x out of the
-    flange, is turned by -90 deg about y); identity for every other set and for ``None`` (poses
-    already in tool0 terms: quaternions, roll-pitch-yaw).
+    when ``robot`` is of that brand, else the native flange of the set's vendor in
+    ``robots/brands.yaml`` (KUKA's $FLANGE, x out of the flange, is turned by -90 deg about y);
+    identity for every other set and for ``None`` (poses already in tool0 terms: quaternions,
+    roll-pitch-yaw).
     """
     if brand is not None and robot is not None and getattr(robot, "brand", None) == brand:
         return np.array(robot.X_FN, dtype=np.float64)
     converters = spatial.ANGLE_SETS.get(brand or "")
-    return _FLANGE.get(converters[1], np.eye(4)).copy() if converters else np.eye(4)
+    if converters is None:
+        return np.eye(4)
+    from robsim.robots import brands
+
+    vendor = next(name.partition("_")[0] for name in spatial.ANGLE_SETS if spatial.ANGLE_SETS[name] is converters)
+    return brands.info(vendor).X_FN()
 
 
 @dataclass(frozen=True)
@@ -289,7 +293,7 @@ def _joint_values(t: _Table, joint_cols: list[str], joint_units: str) -> FloatAr
     return np.radians(q) if joint_units == "deg" else q
 
 
-def _which_angle_set(t: _Table, robot: Any) -> str | None:
+def _which_angle_set(t: _Table, robot: Robot | None) -> str | None:
     """The angle set whose columns the header has (the robot's brand settles a tie), or None."""
     hs = set(t.header)
     sets = angle_columns()
@@ -305,7 +309,7 @@ def _which_angle_set(t: _Table, robot: Any) -> str | None:
     return found[0] if found else None
 
 
-def _vendor_poses(t: _Table, xyz: FloatArray, angle_set: str, robot: Any) -> tuple[FloatArray, FloatArray]:
+def _vendor_poses(t: _Table, xyz: FloatArray, angle_set: str, robot: Robot | None) -> tuple[FloatArray, FloatArray]:
     """``(X_BF, X_FN)``: a pendant's poses in ``angle_set`` turned from its native flange into tool0."""
     acols = _letters(angle_set)
     if acols is None:
@@ -324,7 +328,7 @@ def read_measurements(
     angle_set: str | None = None,
     joint_units: Literal["deg", "rad"] = "deg",
     columns: Sequence[str] | None = None,
-    robot: Any = None,
+    robot: Robot | None = None,
 ) -> Measurements:
     """Read a measurement CSV: points, flange poses or joint values (detected from the header).
 
@@ -406,7 +410,7 @@ def points_from_measurements(
     m: Measurements,
     *,
     t_FT: ArrayLike | None = None,
-    robot: Any = None,
+    robot: Robot | None = None,
 ) -> FloatArray:
     """Points ``(N, 3)`` (m) from measurements: points as they are; flange poses and joint values
     through the TCP ``t_FT`` (m, flange frame) and, for joints, the robot's forward kinematics."""
@@ -419,7 +423,9 @@ def points_from_measurements(
     if m.kind == "joints":
         if robot is None:
             raise InputError(f"{m.path} holds joint values; name the robot (--robot) to compute the poses.")
+        assert m.q is not None
         X = flange_poses_from_joints(robot, m.q)
+    assert X is not None  # poses hold X_BF; joints gave it above
     return tcp_points(X, t_FT)
 
 

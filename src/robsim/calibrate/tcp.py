@@ -10,15 +10,18 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass, field
-from typing import Any
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from robsim import spatial
 from robsim.errors import InputError
+from robsim.spatial import FloatArray
 
-FloatArray = NDArray[np.float64]
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = ["TcpCalibration", "calibrate_tcp", "tcp_from_poses", "tcp_points", "flange_poses_from_joints"]
 
@@ -306,7 +309,7 @@ def tcp_points(X_BF: ArrayLike, t_FT: ArrayLike) -> FloatArray:
     return np.einsum("...ij,j->...i", X[..., :3, :3], t) + X[..., :3, 3]
 
 
-def flange_poses_from_joints(robot: Any, q: ArrayLike) -> FloatArray:
+def flange_poses_from_joints(robot: Robot | str | os.PathLike[str], q: ArrayLike) -> FloatArray:
     """Flange poses ``(N, 4, 4)`` in the base (m) from joint values ``(N, n)`` (rad).
 
     ``robot`` is a :mod:`robsim.robots` id or path (loaded with ``robsim.robots.load``) or an
@@ -315,7 +318,7 @@ def flange_poses_from_joints(robot: Any, q: ArrayLike) -> FloatArray:
     if isinstance(robot, (str, os.PathLike)):
         from robsim import robots
 
-        robot = robots.load(robot)
+        robot = robots.load(robot if isinstance(robot, str) else Path(robot))
     Q = np.asarray(q, dtype=np.float64)
     if Q.ndim != 2:
         raise InputError(f"joint values must have shape (N, n), got {Q.shape}.")

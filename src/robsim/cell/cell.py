@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from pydantic import ValidationError
 
 from robsim import spatial
@@ -24,13 +24,13 @@ from robsim.cell.model import MAX_CELL_BYTES, MAX_PATH_POINTS, MAX_PATH_SAMPLES,
 from robsim.cell.parse import dotted, parse_yaml, set_dotted, validation_message, where
 from robsim.cell.targets import process_offset
 from robsim.errors import DamagedFileError, InputError, regular_file
+from robsim.spatial import FloatArray
 
 if TYPE_CHECKING:
     from robsim.cad.workpiece import Workpiece
     from robsim.path.toolpath import ToolPath
     from robsim.robots.base import Robot
 
-FloatArray = NDArray[np.float64]
 
 __all__ = ["Cell", "load", "loads", "write_bytes_atomic", "write_text_atomic"]
 

@@ -94,13 +94,12 @@ import re
 from typing import Annotated, Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 from robsim import spatial
 from robsim.errors import InputError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = [
     "Angle", "CellFile", "FixtureSpec", "Frame", "Length", "MarginsSpec", "Mass", "PathSpec", "RobotSpec", "Speed",

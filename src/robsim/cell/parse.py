@@ -18,6 +18,12 @@ from robsim.errors import InputError
 __all__ = ["dotted", "parse_yaml", "set_dotted", "validation_message", "where"]
 
 
+def _line(ev: Any) -> int:
+    """The 1-based line a PyYAML parser event starts on (the parser marks every event it makes)."""
+    mark = ev.start_mark
+    return int(mark.line) + 1 if mark is not None else 0
+
+
 def _yaml_loader() -> Any:
     import yaml
 
@@ -36,7 +42,7 @@ def _screen(text: str, source: str) -> None:
     for ev in yaml.parse(text, Loader=_yaml_loader()):
         if isinstance(ev, yaml.AliasEvent):
             if any(a == ev.anchor for a, _ in open_):
-                raise InputError(f"{source}, line {ev.start_mark.line + 1}: the alias *{ev.anchor} is inside the node "
+                raise InputError(f"{source}, line {_line(ev)}: the alias *{ev.anchor} is inside the node "
                                  "it refers to (a recursive structure).")
             total += sizes.get(ev.anchor or "", 1)
         elif isinstance(ev, yaml.ScalarEvent):
@@ -47,14 +53,14 @@ def _screen(text: str, source: str) -> None:
             total += 1
             open_.append((ev.anchor, total - 1))
             if len(open_) > MAX_DEPTH:
-                raise InputError(f"{source}, line {ev.start_mark.line + 1}: the YAML nests deeper than {MAX_DEPTH} "
+                raise InputError(f"{source}, line {_line(ev)}: the YAML nests deeper than {MAX_DEPTH} "
                                  "levels (a cell needs 6).")
         elif isinstance(ev, yaml.CollectionEndEvent):
             anchor, before = open_.pop()
             if anchor:
                 sizes[anchor] = total - before
         if total > MAX_VALUES:
-            raise InputError(f"{source}, line {ev.start_mark.line + 1}: the file expands to more than {MAX_VALUES} "
+            raise InputError(f"{source}, line {_line(ev)}: the file expands to more than {MAX_VALUES} "
                              "values (aliases that repeat aliases: a YAML bomb?).")
 
 
@@ -101,13 +107,14 @@ def _line_map(root: Any, source: str) -> dict[tuple[Any, ...], int]:
             for k, v in node.value:
                 key = k.value if isinstance(k, yaml.ScalarNode) else None
                 line = k.start_mark.line + 1
+                at = (*loc, key)
                 if key is not None and k.tag != "tag:yaml.org,2002:merge":
                     if key in seen:
-                        raise InputError(f"{source}, line {line}: key '{dotted((*loc, key))}' is given twice in one "
+                        raise InputError(f"{source}, line {line}: key '{dotted(at)}' is given twice in one "
                                          f"mapping (also on line {seen[key]}); YAML would silently keep the last.")
                     seen[key] = line
-                lines[(*loc, key)] = line
-                walk(v, (*loc, key))
+                lines[at] = line
+                walk(v, at)
         elif isinstance(node, yaml.SequenceNode):
             for i, v in enumerate(node.value):
                 walk(v, (*loc, i))

@@ -9,12 +9,15 @@ from __future__ import annotations
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from robsim.cli.shell import app, console, err_console
 from robsim.errors import InputError
+
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 calibrate_app = typer.Typer(
     no_args_is_help=True,
@@ -147,7 +150,7 @@ def _measuring_frame(m: Any, measured_in: str | None) -> str | None:
     return measured_in
 
 
-def _flange_poses(m: Any, robot: Any) -> Any:
+def _flange_poses(m: Any, robot: Robot | None) -> Any:
     """(N, 4, 4) flange poses of a Measurements object (poses, or joints through the robot)."""
     from robsim import calibrate as cal
 
@@ -264,7 +267,7 @@ def calibrate_tcp_cmd(
         s = r.std_t_FT * 1e3
         _say(f"TCP ({r.method}, {len(piv)} poses) in the flange (tool0, z out):")
         _say(f"  {_calib_pose_text(r.X_FT, euler)}")
-        if native and native_set in spatial.ANGLE_SETS:
+        if native and native_set is not None and native_set in spatial.ANGLE_SETS:
             v = spatial.vendor_from_pose(X_NT, native_set)
             angles = (" (the pivot finds no orientation)" if r.method == "pivot"
                       else f", {v[3]:.5f} {v[4]:.5f} {v[5]:.5f} deg ({native_set} angles)")
@@ -287,7 +290,7 @@ def calibrate_tcp_cmd(
         cal.write_residual_html(html, r)
 
 
-def _measure(path: Path, *, robot: Any, angles: str | None, joint_units: str) -> Any:
+def _measure(path: Path, *, robot: Robot | None, angles: str | None, joint_units: str) -> Any:
     from robsim import calibrate as cal
 
     return cal.read_measurements(path, angle_set=angles, joint_units=joint_units, robot=robot)  # type: ignore[arg-type]

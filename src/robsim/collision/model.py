@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -22,6 +22,9 @@ from robsim.collision.shapes import Obstacle, Tool, _margin, _mesh_arrays
 from robsim.errors import InputError
 from robsim.robots.geometry import LinkGeometry
 from robsim.spatial import FloatArray, as_poses, invert
+
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = ["CollisionModel", "DEFAULT_WARN_DISTANCE", "DEFAULT_CONTACT_ZONE"]
 
@@ -44,7 +47,7 @@ class CollisionModel:
     The parameters are :class:`CollisionWorld`'s, which adds the queries.
     """
 
-    def __init__(self, robot: Any, *, X_WB: ArrayLike | None = None, links: list[LinkGeometry] | None = None,
+    def __init__(self, robot: Robot, *, X_WB: ArrayLike | None = None, links: list[LinkGeometry] | None = None,
                  link_meshes: dict[str, Any] | None = None, hull_link_meshes: bool = True, tool: Tool | None = None,
                  workpiece: Obstacle | None = None, fixtures: Sequence[Obstacle] = (),
                  contact_zone: float = DEFAULT_CONTACT_ZONE, warn_distance: float = DEFAULT_WARN_DISTANCE,

@@ -7,11 +7,14 @@ joint moves more than ``joint_resolution`` (rad) and the TCP no more than ``tcp_
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from robsim.spatial import FloatArray
+
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = ["DEFAULT_TCP_RESOLUTION", "DEFAULT_JOINT_RESOLUTION", "densify"]
 
@@ -19,7 +22,7 @@ DEFAULT_TCP_RESOLUTION = 0.002
 DEFAULT_JOINT_RESOLUTION = math.radians(1.0)
 
 
-def densify(robot: Any, q: FloatArray, *, X_FT: FloatArray | None = None, tcp_resolution: float = DEFAULT_TCP_RESOLUTION,
+def densify(robot: Robot, q: FloatArray, *, X_FT: FloatArray | None = None, tcp_resolution: float = DEFAULT_TCP_RESOLUTION,
             joint_resolution: float = DEFAULT_JOINT_RESOLUTION) -> tuple[FloatArray, np.ndarray, FloatArray]:
     """Joint-space sub-samples of a sampled motion so that no step exceeds the resolutions.
 

@@ -193,7 +193,7 @@ def _dispatch(target: Target, items: list, opts: Options, password: str | None, 
         raise ControllerError(f"no transport for {target.scheme}://")
     module = importlib.import_module(transport.module)
     if not transport.password:  # the transport confirms a start itself, after its own checks
-        return module.upload(target, items, opts)  # type: ignore[no-any-return]
+        return module.upload(target, items, opts)
     if opts.start and not opts.dry_run:
         # Asked before connecting, so that a refusal changes nothing on the controller.
         confirm_motion(f"Upload {', '.join(i.name for i in items)} to {target.display()} and start it.", opts)
@@ -201,4 +201,4 @@ def _dispatch(target: Target, items: list, opts: Options, password: str | None, 
         secret = "" if opts.dry_run else get_password(target, password)
     if secret:
         safe.secrets.append(secret)
-    return module.upload(target, items, opts, secret)  # type: ignore[no-any-return]
+    return module.upload(target, items, opts, secret)

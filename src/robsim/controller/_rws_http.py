@@ -57,7 +57,9 @@ class Response:
     def states(self) -> list[dict[str, Any]]:
         """The state items: ``_embedded._state`` (1.0), ``state`` (2.0) or ``_embedded.resources``."""
         j = self.json if isinstance(self.json, dict) else {}
-        emb = j.get("_embedded") if isinstance(j.get("_embedded"), dict) else {}
+        emb = j.get("_embedded")
+        if not isinstance(emb, dict):
+            emb = {}
         for items in (emb.get("_state"), j.get("state"), emb.get("resources")):
             if isinstance(items, list):
                 return [x for x in items if isinstance(x, dict)]
@@ -204,7 +206,7 @@ class _Connection(http.client.HTTPConnection):
         except BaseException:
             sock.close()
             raise
-        self.sock = _BoundedSocket(sock, self._deadline)  # type: ignore[assignment]
+        self.sock = _BoundedSocket(sock, self._deadline)
 
 
 def _read_answer(resp: http.client.HTTPResponse, where: str) -> bytes:

@@ -487,7 +487,7 @@ class Payload:
         return f"{self.name} ({len(self.data)} bytes, sha256 {digest})"
 
 
-def read_payloads(files: Sequence[str | os.PathLike[str]]) -> list[Payload]:
+def read_payloads(files: Sequence[str | os.PathLike[str]] | str | os.PathLike[str]) -> list[Payload]:
     """Read the files to send; InputError names the first one that cannot be read."""
     if isinstance(files, (str, os.PathLike)):
         files = [files]

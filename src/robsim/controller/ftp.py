@@ -19,6 +19,7 @@ breaks a bound is a ``ProtocolError``.
 from __future__ import annotations
 
 import ftplib
+import functools
 import re
 import socket
 
@@ -79,6 +80,8 @@ class _FTP(ftplib.FTP):
         while b"\n" not in self._buf:
             if len(self._buf) > MAX_LINE:
                 raise ProtocolError(f"FTP server {self.where} sent a reply line longer than {MAX_LINE} bytes.")
+            if self.sock is None:  # closed: what ftplib's own getline meets as end of file
+                raise EOFError
             chunk = recv_some(self.sock, 4096, self.deadline)
             if not chunk:
                 raise EOFError
@@ -373,7 +376,8 @@ def upload(target: Target, items: list[Payload], opts: Options, password: str) -
         with_retries(f"connecting to FTP server {target.host}:{port}", session.open, opts)
         for item in items:
             try:
-                rf = with_retries(f"sending {item.name} to {target.host}:{port}", lambda item=item: _put_one(session, item), opts)
+                put = functools.partial(_put_one, session, item)
+                rf = with_retries(f"sending {item.name} to {target.host}:{port}", put, opts)
             except ControllerError as exc:
                 if isinstance(exc.__cause__, Exception) and is_connection_error(exc.__cause__):
                     _cleanup_after_drop(session, item)

@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -25,8 +25,10 @@ from numpy.typing import ArrayLike, NDArray
 from robsim import spatial
 from robsim.errors import InputError, PlanningError
 from robsim.motion.trajectory import Trajectory
+from robsim.spatial import FloatArray
 
-FloatArray = NDArray[np.float64]
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = [
     "lin",
@@ -269,16 +271,17 @@ def transition(q_from: ArrayLike, q_to: ArrayLike, safe_points: ArrayLike | None
     """
     a = np.asarray(q_from, dtype=np.float64)
     b = np.asarray(q_to, dtype=np.float64)
-    if safe_points is None or len(safe_points) == 0:
+    S = None if safe_points is None else np.asarray(safe_points, dtype=np.float64)
+    if S is None or len(S) == 0:
         return np.stack([a, b])
-    S = np.asarray(safe_points, dtype=np.float64).reshape(-1, a.size)
+    S = S.reshape(-1, a.size)
     v = np.asarray(max_speed, dtype=np.float64)
     cost = (np.abs(S - a) / v).max(axis=1) + (np.abs(b - S) / v).max(axis=1)
     return np.stack([a, S[int(np.argmin(cost))], b])
 
 
 def ptp_target(
-    robot: Any, q_from: ArrayLike, X_BT: ArrayLike, *, X_FT: ArrayLike | None = None, branch: int | None = None
+    robot: Robot, q_from: ArrayLike, X_BT: ArrayLike, *, X_FT: ArrayLike | None = None, branch: int | None = None
 ) -> FloatArray:
     """Joints ``(n,)`` for a PTP move to a Cartesian TCP target ``X_BT`` (base frame, m).
 
@@ -328,7 +331,7 @@ class Segment:
     speed_scale: float = 1.0
 
 
-def time_sequence(robot: Any, segments: Sequence[Segment], *, X_FT: ArrayLike | None = None, dt: float = 0.004) -> Trajectory:
+def time_sequence(robot: Robot, segments: Sequence[Segment], *, X_FT: ArrayLike | None = None, dt: float = 0.004) -> Trajectory:
     """Time every segment (toppra for lin/process and blended PTP, ruckig for PTP) and join them.
 
     The returned trajectory carries the TCP pose and speed from the robot's kinematics
@@ -474,7 +477,7 @@ def process_paths_from_cell(cell: Any, tool_paths: Sequence[Sequence[Any]] | Non
 
 
 def plan_sequence(
-    robot: Any,
+    robot: Robot,
     paths: Sequence[ProcessPath],
     *,
     X_FT: ArrayLike | None = None,

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -18,8 +18,11 @@ from robsim import spatial
 from robsim.motion.results import IntArray, PlanSettings
 from robsim.spatial import FloatArray
 
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
-def _wrist_offset(robot: Any) -> float:
+
+def _wrist_offset(robot: Robot) -> float:
     """Distance (m) from the wrist centre to the flange along flange Z, from two FK calls."""
     q = np.asarray(robot.home, dtype=np.float64).copy()
     q[4] = 0.5
@@ -65,7 +68,7 @@ class _JointSpace:
         return np.minimum(Ql - self.lo, self.hi - Ql)
 
 
-def _joint_space(robot: Any) -> _JointSpace:
+def _joint_space(robot: Robot) -> _JointSpace:
     lim = np.asarray(robot.joint_limits, dtype=np.float64)
     n = lim.shape[0]
     M = getattr(robot, "joint_coupling", None)
@@ -151,7 +154,7 @@ def _margin_figures(q: FloatArray, has: NDArray[np.bool_], js: _JointSpace) -> t
 _EXACT_SINGULAR = 1e-9  # |sin q5| below which the IK takes J4 (J6 for UR) from ``near``
 
 
-def _resolve_wrist_singular(robot: Any, Qik: FloatArray, X_BF: FloatArray, thr: float, q_start: FloatArray) -> None:
+def _resolve_wrist_singular(robot: Robot, Qik: FloatArray, X_BF: FloatArray, thr: float, q_start: FloatArray) -> None:
     """Solve the nodes inside the hard wrist zone again near the previous point, in place.
 
     At J5 = 0 only J4 + J6 is defined and the IK keeps J4 at its ``near`` (keep theta4 from the

@@ -8,7 +8,7 @@ Shifts are translations of every target in the robot base (m inside; the suggest
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -22,6 +22,9 @@ from robsim.motion.reasons import reach_shortfall
 from robsim.motion.results import PathPlan, PlanSettings, Suggestion
 from robsim.spatial import FloatArray
 
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
+
 __all__ = ["quick_settings", "suggest_spin_range", "clean_under_shifts", "sample_points", "candidate_shifts"]
 
 
@@ -33,7 +36,7 @@ def quick_settings(cfg: PlanSettings) -> PlanSettings:
 
 
 def suggest_spin_range(
-    robot: Any, X_BT: FloatArray, *, X_FT: FloatArray, step_deg: float, current_deg: tuple[float, float],
+    robot: Robot, X_BT: FloatArray, *, X_FT: FloatArray, step_deg: float, current_deg: tuple[float, float],
     start: FloatArray, change_ok: NDArray[np.bool_], settings: PlanSettings,
 ) -> tuple[float, float] | None:  # fmt: skip
     """A spin range ``(lo, hi)`` in deg, on the path's spin step, with which the path re-plans ok.
@@ -67,7 +70,7 @@ def suggest_spin_range(
 
 
 def clean_under_shifts(
-    robot: Any, X_BT: FloatArray, shifts: FloatArray, *, X_FT: FloatArray, spins: FloatArray,
+    robot: Robot, X_BT: FloatArray, shifts: FloatArray, *, X_FT: FloatArray, spins: FloatArray,
     settings: PlanSettings, sample: NDArray[np.int64],
 ) -> NDArray[np.bool_]:  # fmt: skip
     """Cheap screen of target shifts: ``(C,)`` True where, with every target moved by ``shifts[c]``
@@ -102,7 +105,7 @@ def sample_points(status: NDArray[np.str_], k: int = 32) -> NDArray[np.int64]:
 
 
 def candidate_shifts(
-    robot: Any, X_BT: FloatArray, *, X_FT: FloatArray, spins: FloatArray, axes: FloatArray,
+    robot: Robot, X_BT: FloatArray, *, X_FT: FloatArray, spins: FloatArray, axes: FloatArray,
     steps: tuple[float, ...] = (0.05, 0.1, 0.2, 0.3),
 ) -> FloatArray:  # fmt: skip
     """Translations of the targets (m, base frame) worth screening, smallest first: along ``axes``
@@ -131,7 +134,7 @@ def _sorted_shifts(shifts: FloatArray) -> FloatArray:
 
 
 def _suggest(
-    robot: Any, X: FloatArray, X_FT: FloatArray, sp: FloatArray, q_start: FloatArray, change_ok: NDArray[np.bool_],
+    robot: Robot, X: FloatArray, X_FT: FloatArray, sp: FloatArray, q_start: FloatArray, change_ok: NDArray[np.bool_],
     cfg: PlanSettings, plan: PathPlan, free: Any,
 ) -> list[Suggestion]:  # fmt: skip
     """Path-level suggestions for :func:`plan_path`: a spin range, else a shift of the targets along
@@ -155,7 +158,8 @@ def _suggest(
     rng = suggest_spin_range(robot, X, X_FT=X_FT, step_deg=step, current_deg=current, start=q_start,
                              change_ok=change_ok, settings=cfg)  # fmt: skip
     # suggest_spin_range re-planned it already; with collisions it is planned once more with them
-    if rng is not None and (free is None or replans_ok(X, spin_samples(*np.radians(rng), math.radians(step)))):
+    if rng is not None and (free is None or replans_ok(
+            X, spin_samples(math.radians(rng[0]), math.radians(rng[1]), math.radians(step)))):
         return [Suggestion(f"{cause}. Allow a spin about tool Z of {rng[0]:g}..{rng[1]:g} deg (now {current[0]:g}.."
                            f"{current[1]:g} deg): re-planned, all {N} points are then ok.",
                            {"spin_range": [rng[0], rng[1]]}, True)]  # fmt: skip

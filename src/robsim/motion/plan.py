@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -38,6 +38,9 @@ from robsim.motion.reasons import (
 )
 from robsim.motion.results import BoolArray, IntArray, PathPlan, PlanSettings
 from robsim.spatial import FloatArray
+
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 Float32Array = NDArray[np.float32]
 
@@ -90,7 +93,7 @@ def _jumps(q: FloatArray, wrap: NDArray[np.bool_], max_step: float, pieces: list
 
 
 def _fill_metrics(
-    robot: Any, plan: PathPlan, has: NDArray[np.bool_], js: _JointSpace, d_wc: float, elbow_nodes: Float32Array,
+    robot: Robot, plan: PathPlan, has: NDArray[np.bool_], js: _JointSpace, d_wc: float, elbow_nodes: Float32Array,
     b_idx: IntArray, s_idx: IntArray,
 ) -> None:  # fmt: skip
     q = plan.q
@@ -123,7 +126,7 @@ def _colliding(plan: PathPlan, free: Any) -> NDArray[np.bool_]:
     return bad
 
 
-def _avoid_collisions(robot: Any, X: FloatArray, X_FT: FloatArray, sp: FloatArray, q_start: FloatArray,
+def _avoid_collisions(robot: Robot, X: FloatArray, X_FT: FloatArray, sp: FloatArray, q_start: FloatArray,
                       co: NDArray[np.bool_], cfg: PlanSettings, plan: PathPlan, free: Any, rounds: int) -> PathPlan:
     """Re-plan with the colliding nodes removed until the chosen path is free (lazy collision checks:
     only the states the DP chooses are checked, not every node of the graph)."""
@@ -199,7 +202,7 @@ class _Path:
     pieces: list[IntArray]
 
 
-def _plan(robot: Any, X: FloatArray, X_FT: FloatArray, sp: FloatArray, q_start: FloatArray, change_ok: NDArray[np.bool_],
+def _plan(robot: Robot, X: FloatArray, X_FT: FloatArray, sp: FloatArray, q_start: FloatArray, change_ok: NDArray[np.bool_],
           cfg: PlanSettings, *, details: bool = True, blocked: NDArray[np.bool_] | None = None) -> PathPlan:
     """Plan one path: nodes from one batched IK call, the DP over them, smoothing, statuses.
 
@@ -235,7 +238,7 @@ def _plan(robot: Any, X: FloatArray, X_FT: FloatArray, sp: FloatArray, q_start: 
     return plan
 
 
-def _nodes(robot: Any, X: FloatArray, X_FT: FloatArray, sp: FloatArray, q_start: FloatArray, cfg: PlanSettings,
+def _nodes(robot: Robot, X: FloatArray, X_FT: FloatArray, sp: FloatArray, q_start: FloatArray, cfg: PlanSettings,
            blocked: NDArray[np.bool_] | None) -> _Graph:
     """The graph's nodes: one IK call over all points and spins, then per node its feasibility,
     penalties and cost (s); unusable nodes are NaN in ``Q`` and cost inf."""
@@ -341,7 +344,7 @@ def _chosen(g: _Graph, res: _DPResult) -> _Path:
     return _Path(node, has, b_idx, s_idx, q, q.copy(), spin, pieces)
 
 
-def _smooth(robot: Any, g: _Graph, path: _Path, cfg: PlanSettings) -> None:
+def _smooth(robot: Robot, g: _Graph, path: _Path, cfg: PlanSettings) -> None:
     """Replace the spin staircase by a smooth spin within each grid cell and re-solve the chosen
     branch, in place; kept only where it adds no jump, leaves no limit and enters no new margin."""
     q, spin, has, wrap, js = path.q, path.spin, path.has, g.wrap, g.js
@@ -372,7 +375,7 @@ def _smooth(robot: Any, g: _Graph, path: _Path, cfg: PlanSettings) -> None:
         path.q, path.spin = cand, spin_c
 
 
-def _statuses(robot: Any, g: _Graph, res: _DPResult, path: _Path, cfg: PlanSettings, *,
+def _statuses(robot: Robot, g: _Graph, res: _DPResult, path: _Path, cfg: PlanSettings, *,
               details: bool) -> tuple[NDArray[np.str_], list[str]]:
     """Status and reason per point before the margins: points without a node (singular, out of reach
     or beyond a limit), breaks between pieces and, with ``details``, the joint-limit and singularity

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -19,6 +19,9 @@ from robsim.motion.dp import _TWO_PI, _wrapdiff
 from robsim.motion.nodes import _JointSpace, _rz, _wrist_offset
 from robsim.motion.results import IntArray, PlanSettings
 from robsim.spatial import FloatArray
+
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = ["reach_shortfall"]
 
@@ -195,7 +198,7 @@ class _ReachModel:
 _REACH_MODELS: Any = None
 
 
-def _reach_model(robot: Any, d_wc: float) -> _ReachModel | None:
+def _reach_model(robot: Robot, d_wc: float) -> _ReachModel | None:
     """The reach shell of an arm whose J2 axis is perpendicular to J1 (from its Jacobian and FK at
     zero and J3 over a turn), cached per robot; None for other robots."""
     import weakref
@@ -251,7 +254,7 @@ def _wrist_centres(X_BF: FloatArray, d_wc: float) -> FloatArray:
     return X_BF[..., :3, 3] - d_wc * X_BF[..., :3, 2]
 
 
-def _reach_reasons(robot: Any, X_BT: FloatArray, X_BF: FloatArray, d_wc: float) -> list[str | None]:
+def _reach_reasons(robot: Robot, X_BT: FloatArray, X_BF: FloatArray, d_wc: float) -> list[str | None]:
     """Why each unreachable point is out of reach, with its figure (None where the reach shell does
     not explain it).
 
@@ -293,7 +296,7 @@ def _reach_reasons(robot: Any, X_BT: FloatArray, X_BF: FloatArray, d_wc: float) 
     return out
 
 
-def reach_shortfall(robot: Any, X_BT: ArrayLike, *, X_FT: ArrayLike | None = None,
+def reach_shortfall(robot: Robot, X_BT: ArrayLike, *, X_FT: ArrayLike | None = None,
                     spins: ArrayLike = (0.0,)) -> tuple[FloatArray, FloatArray]:
     """How far each TCP target is out of the arm's reach and which way it would have to move.
 
@@ -330,7 +333,7 @@ def reach_shortfall(robot: Any, X_BT: ArrayLike, *, X_FT: ArrayLike | None = Non
     return e, np.where(beyond[:, None], u, -u)
 
 
-def _without_limits(robot: Any) -> Any:
+def _without_limits(robot: Robot) -> Any:
     """A copy of the robot dataclass with its joint limits opened, or None when it cannot be made."""
     import dataclasses
 
@@ -343,7 +346,7 @@ def _without_limits(robot: Any) -> Any:
         return None
 
 
-def _ik_without_limits(robot: Any, X_BF: FloatArray) -> FloatArray | None:
+def _ik_without_limits(robot: Robot, X_BF: FloatArray) -> FloatArray | None:
     """IK ``(m, S * B, n)`` of poses ``(m, S, 4, 4)`` with the joint limits opened, else None."""
     free = _without_limits(robot)
     if free is None:

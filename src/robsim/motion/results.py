@@ -6,14 +6,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from robsim.spatial import FloatArray
+from robsim.spatial import FloatArray, IntArray
 
-IntArray = NDArray[np.int64]
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
+
 BoolArray = NDArray[np.bool_]
 
 __all__ = ["PlanSettings", "PathPlan", "Suggestion", "STATUSES", "STATUS_ORDER", "DRIVABLE"]
@@ -152,7 +154,7 @@ class PathPlan:
     ik_time: float = 0.0
     dp_time: float = 0.0
     total_time: float = 0.0
-    robot: Any = field(default=None, repr=False)
+    robot: Robot | None = field(default=None, repr=False)
     node_branch: IntArray = field(default_factory=lambda: np.zeros(0, dtype=np.int64), repr=False)
     node_spin: IntArray = field(default_factory=lambda: np.zeros(0, dtype=np.int64), repr=False)
 

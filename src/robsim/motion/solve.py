@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -35,13 +35,16 @@ from robsim.motion.plan import COLLISION_ROUNDS, _avoid_collisions, _plan
 from robsim.motion.reasons import reach_shortfall
 from robsim.motion.results import DRIVABLE, STATUS_ORDER, STATUSES, PathPlan, PlanSettings, Suggestion
 
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
+
 __all__ = ["PlanSettings", "PathPlan", "Suggestion", "plan_path", "spin_samples", "STATUSES", "STATUS_ORDER",
            "DRIVABLE", "reach_shortfall", "quick_settings", "suggest_spin_range", "clean_under_shifts",
            "sample_points", "candidate_shifts"]
 
 
 def plan_path(
-    robot: Any,
+    robot: Robot,
     X_BT: ArrayLike,
     *,
     X_FT: ArrayLike | None = None,

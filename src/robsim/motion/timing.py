@@ -22,8 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from robsim.errors import InputError, PlanningError
 from robsim.motion.trajectory import Trajectory
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["time_path", "time_ptp", "default_jerk"]
 
@@ -179,7 +178,7 @@ def _toppra(ss: FloatArray, ways: FloatArray, n: int, v: FloatArray, a: FloatArr
 
 def _sample_times(T: float, dt: float) -> FloatArray:
     """0, dt, 2 dt, ... and the end time T itself."""
-    t = dt * np.arange(int(np.floor(T / dt + 1e-9)) + 1)
+    t = dt * np.arange(int(np.floor(T / dt + 1e-9)) + 1, dtype=np.float64)
     return t if t[-1] >= T - 1e-12 else np.append(t, T)
 
 

@@ -12,21 +12,23 @@ import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robsim import spatial
 from robsim.errors import InputError
+from robsim.spatial import FloatArray, IntArray
 
-FloatArray = NDArray[np.float64]
-IntArray = NDArray[np.int64]
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
+
 
 __all__ = ["Trajectory", "tcp_state", "plot_profiles"]
 
 
-def tcp_state(robot: Any, q: ArrayLike, qd: ArrayLike, X_FT: ArrayLike | None = None) -> tuple[FloatArray, FloatArray]:
+def tcp_state(robot: Robot, q: ArrayLike, qd: ArrayLike, X_FT: ArrayLike | None = None) -> tuple[FloatArray, FloatArray]:
     """TCP poses and speeds from joints.
 
     Parameters
@@ -124,7 +126,7 @@ class Trajectory:
                 out[name] = float(self.t[idx[-1]] - start)
         return out
 
-    def with_tcp(self, robot: Any, X_FT: ArrayLike | None = None) -> Trajectory:
+    def with_tcp(self, robot: Robot, X_FT: ArrayLike | None = None) -> Trajectory:
         """A copy with ``X_BT`` and ``tcp_speed`` computed from the joints (``fk`` and ``jacobian``)."""
         X_BT, v = tcp_state(robot, self.q, self.qd, X_FT)
         return replace(self, X_BT=X_BT, tcp_speed=v)
@@ -139,7 +141,8 @@ class Trajectory:
         """
         if not parts:
             raise InputError("cannot concatenate an empty list of trajectories.")
-        ts, qs, qds, qdds, Xs, vs, segs, ins, procs, cmds = ([] for _ in range(10))
+        columns: list[list[np.ndarray]] = [[] for _ in range(10)]
+        ts, qs, qds, qdds, Xs, vs, segs, ins, procs, cmds = columns
         names: list[str] = []
         t0 = 0.0
         has_tcp = all(p.X_BT is not None and p.tcp_speed is not None for p in parts)
@@ -259,7 +262,7 @@ class Trajectory:
         n = self.dof
         k = np.degrees(1.0) if deg else 1.0
         cols = ["t_s" if deg else "t"] + [f"j{i + 1}_deg" if deg else f"j{i + 1}" for i in range(n)]
-        data = [self.t[:, None], self.q * k]
+        data: list[np.ndarray] = [self.t[:, None], self.q * k]
         if full:
             sfx = ("_deg_s", "_deg_s2") if deg else ("_rad_s", "_rad_s2")
             cols += [f"qd{i + 1}{sfx[0]}" for i in range(n)] + [f"qdd{i + 1}{sfx[1]}" for i in range(n)]

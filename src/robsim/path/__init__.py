@@ -21,10 +21,10 @@ for a seam between two faces) and ``"paper"`` (the RobSim paper's line, arc and 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, Literal, cast, overload
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from robsim.cad.workpiece import Workpiece
 from robsim.errors import InputError
@@ -33,8 +33,7 @@ from robsim.path.chain import Chain, Segment, chain_edges
 from robsim.path.frames import FRAMES
 from robsim.path.select import Selection, select
 from robsim.path.toolpath import CONVENTION, ToolPath, apply_process
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray, IntArray
 
 __all__ = [
     "CONVENTION",
@@ -51,6 +50,14 @@ __all__ = [
     "select",
     "sample_edges",
 ]
+
+
+@overload
+def _check_positive(name: str, v: Any, allow_none: Literal[False] = False) -> float: ...
+
+
+@overload
+def _check_positive(name: str, v: Any, allow_none: bool) -> float | None: ...
 
 
 def _check_positive(name: str, v: Any, allow_none: bool = False) -> float | None:
@@ -147,7 +154,11 @@ def from_chain(
             counts[f] = counts.get(f, 0) + 1
     common = min(counts, key=lambda f: (-counts[f], f)) if counts else None
     want = face if face is not None else common
-    Xs, us, ss, eids, starts = [], [], [], [], []
+    Xs: list[FloatArray] = []
+    us: list[FloatArray] = []
+    ss: list[FloatArray] = []
+    eids: list[IntArray] = []
+    starts: list[int] = []
     offset = 0.0
     for seg in chain.segments:
         e = wp.edges[seg.edge]
@@ -275,8 +286,8 @@ def from_selection(
     """
     if isinstance(spec, (list, tuple)) and spec and all(isinstance(i, (int, np.integer)) for i in spec):
         sel = select(wp, {"edges": list(spec)})
-    else:
-        sel = select(wp, spec)
+    else:  # not edge ids, so one selection or a list of them
+        sel = select(wp, cast("Mapping[str, Any] | Sequence[Mapping[str, Any]]", spec))
     if face is None and isinstance(spec, Mapping) and ("face_loop" in spec or "face" in spec):
         v = spec.get("face_loop", spec.get("face"))
         face = v["face"] if isinstance(v, Mapping) else v

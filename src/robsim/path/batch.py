@@ -16,8 +16,7 @@ from robsim.cad.workpiece import Edge, Workpiece
 from robsim.errors import InputError
 from robsim.path.frames import fill_nan_rows, frames_from_axes
 from robsim.path.sample import MAX_POINTS
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["batchable", "sample_fixed_batch"]
 
@@ -36,7 +35,6 @@ def batchable(wp: Workpiece, e: Edge) -> bool:
 def _gather(rows: list[dict[str, Any]], key: str, idx: NDArray[np.int64], width: int = 3) -> FloatArray:
     table = np.array([r.get(key, np.zeros(width) if width > 1 else 0.0) for r in rows], dtype=float)
     return table[idx]
-
 
 
 def _normals(wp: Workpiece, edges: list[Edge], offsets: NDArray[np.int64], P: FloatArray) -> FloatArray:
@@ -91,8 +89,8 @@ def sample_fixed_batch(
     s = frac * L[which]
     is_line = np.array([e.geom["type"] == "line" for e in edges])
     # the same arithmetic as the per-edge path: u = u0 + s / (ds/du)
-    k = np.where(is_line, 1.0, [e.geom.get("r", 1.0) for e in edges])
-    u = u0[which] + s / k[which]
+    dsdu = np.where(is_line, 1.0, [e.geom.get("r", 1.0) for e in edges])
+    u = u0[which] + s / dsdu[which]
     last = offsets[1:] - 1
     u[last] = u1
     P = np.empty((len(u), 3))

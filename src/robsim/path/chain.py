@@ -17,8 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from robsim.cad.workpiece import Workpiece
 from robsim.errors import InputError
 from robsim.path import curves
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["Segment", "Chain", "chain_edges"]
 

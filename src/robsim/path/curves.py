@@ -12,11 +12,10 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from robsim.cad.workpiece import Edge
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["evaluate", "points", "tangents", "curvature", "speed", "arc_length", "param_at_length", "length"]
 

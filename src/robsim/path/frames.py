@@ -15,13 +15,12 @@ about Y, spin about Z, and offset the point laterally along Y and back along Z (
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from robsim.cad.normals import bspline_surface_normals, kernel_normals_on_edge, pcurve_uv, surface_normals
 from robsim.cad.workpiece import Edge, Workpiece
 from robsim.errors import InputError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["face_normals", "frames_from_axes", "tool_frames", "process_transform", "FRAMES"]
 

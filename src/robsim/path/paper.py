@@ -29,9 +29,9 @@ from __future__ import annotations
 from math import comb
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = [
     "line_points",

@@ -13,8 +13,7 @@ from numpy.typing import NDArray
 from robsim.cad.workpiece import Edge
 from robsim.errors import InputError
 from robsim.path import curves
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["fixed", "fixed_s", "adaptive", "pieces", "MAX_POINTS", "MAX_ADAPTIVE"]
 

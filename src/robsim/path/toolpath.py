@@ -17,8 +17,7 @@ from numpy.typing import NDArray
 
 from robsim._io import write_atomic
 from robsim.errors import InputError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["ToolPath", "apply_process", "CONVENTION"]
 

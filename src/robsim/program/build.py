@@ -7,16 +7,18 @@ Poses ``X_OT`` (N, 4, 4) are the TCP in the work object frame (or the base), met
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
-from typing import Any, cast
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from robsim.errors import InputError
 from robsim.program.model import INSTRUCTION_TYPES, MOVE_TYPES, JointTarget, MoveC, MoveJ, MoveL, Program, Target
 from robsim.program.settings import FINE, Speed, Tool, WorkObject, Zone
+from robsim.spatial import FloatArray
 
-FloatArray = NDArray[np.float64]
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
 
 __all__ = ["MOTION_CODES", "program_from_plan", "brand_configs", "no_gc"]
 
@@ -67,7 +69,7 @@ def _split_configs(configs: Any, N: int) -> list[dict[str, Any]]:
     return [dict(c) for c in seq]
 
 
-def brand_configs(robot: Any, Q: ArrayLike, brand: str | None = None) -> list[dict[str, Any]]:
+def brand_configs(robot: Robot, Q: ArrayLike, brand: str | None = None) -> list[dict[str, Any]]:
     """``robot.brand_config(q, brand)`` for every row of ``Q`` (N, n) rad, once per distinct class.
 
     Every maker's flags are functions of the IK branch (``robot.config``: shoulder, elbow, wrist),
@@ -127,9 +129,9 @@ def program_from_plan(
     speed: Speed | Sequence[Speed] | ArrayLike | None = None,
     zone: Zone | Sequence[Zone] | ArrayLike = FINE,
     configs: Mapping[str, ArrayLike] | Sequence[Mapping[str, Any]] | None = None,
-    robot: Any = None,
+    robot: Robot | None = None,
     events: Iterable[tuple[int, Any]] = (),
-    names: Sequence[str] | None = None,
+    names: Sequence[str | None] | None = None,
     comments: Sequence[str] = (),
     robot_id: str = "",
     brand: str = "",

@@ -15,12 +15,10 @@ from operator import attrgetter
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
 from robsim.errors import InputError
 from robsim.program.settings import Speed, Tool, WorkObject, Zone
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["Target", "JointTarget", "MoveJ", "MoveL", "MoveC", "SetDO", "WaitTime", "WaitDI", "Comment", "Call",
            "SyncMotion", "Move", "Instruction", "MOVE_TYPES", "INSTRUCTION_TYPES", "Routine", "Program"]
@@ -368,8 +366,8 @@ class Program:
                 f"program {self.name!r}: joint solutions must have {self.dof} values, got shape {Q.shape}."
             )
         if not np.all(np.isfinite(Q)):
-            bad = int(np.flatnonzero(~np.all(np.isfinite(Q), axis=1))[0])
-            raise InputError(f"program {self.name!r}: target {bad} has no finite joint solution (NaN in q).")
+            i_bad = int(np.flatnonzero(~np.all(np.isfinite(Q), axis=1))[0])
+            raise InputError(f"program {self.name!r}: target {i_bad} has no finite joint solution (NaN in q).")
         if Xs:
             try:
                 XA = np.asarray(Xs, dtype=np.float64)

@@ -11,11 +11,10 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from robsim.errors import InputError
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["Tool", "WorkObject", "Speed", "Zone", "FINE", "MAX_TCP_SPEED", "MAX_ORI_SPEED", "MAX_ZONE"]
 

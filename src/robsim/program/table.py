@@ -11,8 +11,7 @@ from numpy.typing import NDArray
 
 from robsim.program.model import JointTarget, MoveC, MoveJ, MoveL
 from robsim.program.settings import Speed, Zone
-
-FloatArray = NDArray[np.float64]
+from robsim.spatial import FloatArray
 
 __all__ = ["MOVE_J", "MOVE_L", "MOVE_C", "MOVE_A", "MoveTable", "move_table"]
 

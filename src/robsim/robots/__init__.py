@@ -226,12 +226,14 @@ def _kinematics(kind: Any, par: dict[str, Any], offsets: np.ndarray, signs: np.n
         p("c2", arm=True)
         if math.hypot(values["a2"], values["c3"]) < _MIN_ARM_M:
             raise InputError(f"{where}: 'parameters.a2' and 'parameters.c3' are both zero: the forearm has no length.")
-        return OPWKinematics(*values.values(), offsets, signs), values, brand.coupling(6), brand.X_FN()
+        a1, a2, b, c1, c2, c3, c4 = values.values()
+        return OPWKinematics(a1, a2, b, c1, c2, c3, c4, offsets, signs), values, brand.coupling(6), brand.X_FN()
     if kind == "ur_dh":
         from robsim.robots.ur import URKinematics
 
         values = {k: p(k, arm=k in ("a2", "a3", "d6")) for k in ("d1", "a2", "a3", "d4", "d5", "d6")}
-        return URKinematics(*values.values(), offsets, signs), values, None, np.eye(4)
+        d1, a2, a3, d4, d5, d6 = values.values()
+        return URKinematics(d1, a2, a3, d4, d5, d6, offsets, signs), values, None, np.eye(4)
     raise InputError(f"{where}: kind {kind!r} is not supported here; use 'opw' or 'ur_dh', or load a URDF.")
 
 

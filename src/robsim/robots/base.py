@@ -74,8 +74,11 @@ _SOURCE_FALLBACK = {"joint_limits": ("limits_speeds", "all"), "max_speed": ("lim
 class Kinematics(Protocol):
     """What a Robot needs from its kinematics model (joint values in the model's convention)."""
 
-    dof: int
-    n_branches: int
+    @property
+    def dof(self) -> int: ...
+
+    @property
+    def n_branches(self) -> int: ...
 
     def fk(self, q: np.ndarray) -> FloatArray: ...
 
@@ -129,7 +132,7 @@ class Robot:
     name: str
     maker: str
     brand: str
-    kin: Any
+    kin: Kinematics
     joint_limits: FloatArray
     max_speed: FloatArray
     max_accel: FloatArray

@@ -15,6 +15,7 @@ controllers.md section 1 (research notes), the posts' module docstrings (vendor 
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TypeGuard
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -61,7 +62,7 @@ def brands() -> tuple[str, ...]:
     return tuple(_RULES)
 
 
-def known(brand: object) -> bool:
+def known(brand: object) -> TypeGuard[str]:
     """Whether ``brand`` has a rule."""
     return isinstance(brand, str) and brand in _RULES
 

@@ -33,7 +33,7 @@ from typing import Any
 import numba as nb
 import numpy as np
 
-from robsim.spatial import FloatArray
+from robsim.spatial import FloatArray, IntArray
 
 _TWO_PI = 2.0 * math.pi
 _INV_TWO_PI = 1.0 / _TWO_PI
@@ -354,7 +354,7 @@ class OPWKinematics:
         z = c2 * np.cos(t[..., 1]) + k * np.cos(t[..., 1] + t[..., 2] + psi3) + c1
         return x, z
 
-    def config_bits(self, q: np.ndarray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    def config_bits(self, q: np.ndarray) -> tuple[IntArray, IntArray, IntArray]:
         """Shoulder, elbow and wrist bits ``(...)`` (int) as in the module docstring."""
         a2, c3 = self.par[1], self.par[5]
         t = self.paper_angles(q)

@@ -30,7 +30,7 @@ import numba as nb
 import numpy as np
 
 from robsim.robots.opw import _model_angles, _wrap_near, two_pass_ik
-from robsim.spatial import FloatArray
+from robsim.spatial import FloatArray, IntArray
 
 _SING = 1e-10
 _ALPHA = np.array([math.pi / 2, 0.0, 0.0, math.pi / 2, -math.pi / 2, 0.0])
@@ -313,7 +313,7 @@ class URKinematics:
         """DH angles ``theta = sign * q - offset`` ``(..., 6)`` rad."""
         return self.signs * np.asarray(q, dtype=np.float64) - self.offsets
 
-    def config_bits(self, q: np.ndarray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    def config_bits(self, q: np.ndarray) -> tuple[IntArray, IntArray, IntArray]:
         """Shoulder, elbow and wrist bits ``(...)`` as in the module docstring."""
         t = self.dh_angles(q)
         X = self.fk(q)

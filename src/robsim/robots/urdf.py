@@ -27,15 +27,14 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
 import numpy as np
-from numpy.typing import NDArray
 
 from robsim.errors import InputError
 from robsim.robots.chain import Chain, ChainKinematics, Joint
+from robsim.spatial import FloatArray
 
 if TYPE_CHECKING:
     from robsim.robots.base import Robot
 
-FloatArray = NDArray[np.float64]
 
 __all__ = ["Geometry", "Inertial", "Link", "UrdfModel", "load_urdf", "robot_from_urdf"]
 

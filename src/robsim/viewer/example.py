@@ -116,7 +116,7 @@ def _cell_bodies(X_WO: FloatArray, dome_subdivisions: int) -> list[Body]:
     dome.vertices[:, 2] = np.maximum(dome.vertices[:, 2], 0.0)
     dome.vertices *= [0.06, 0.06, 0.03]
     dome.apply_translation([a / 2, b / 2, 0.0])
-    wp = trimesh.util.concatenate([plate, dome])
+    wp = trimesh.util.concatenate([plate, dome])  # a Trimesh (trimesh annotates the result as a Geometry)
     wp.apply_transform(X_WO)
     table = trimesh.creation.box(extents=[0.7, 0.6, X_WO[2, 3] - h])
     table.apply_translation([X_WO[0, 3] + a / 2, b / 2, (X_WO[2, 3] - h) / 2])
@@ -125,7 +125,7 @@ def _cell_bodies(X_WO: FloatArray, dome_subdivisions: int) -> list[Body]:
     return [
         Body("pedestal", pedestal.vertices, pedestal.faces, (0.35, 0.37, 0.40), kind="fixture"),
         Body("table", table.vertices, table.faces, (0.55, 0.45, 0.35), kind="fixture"),
-        Body("workpiece", wp.vertices, wp.faces, (0.72, 0.74, 0.78), kind="workpiece"),
+        Body("workpiece", wp.vertices, wp.faces, (0.72, 0.74, 0.78), kind="workpiece"),  # type: ignore[attr-defined]
     ]
 
 

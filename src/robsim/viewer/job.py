@@ -11,7 +11,7 @@ The pipeline's report and ``robsim view`` both build their scene here.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
@@ -19,13 +19,16 @@ from robsim.spatial import FloatArray
 from robsim.viewer.robot import robot_bodies, robot_link_poses
 from robsim.viewer.scene import STATUSES, Body, CollisionEvent, Edge, PathView, Scene
 
+if TYPE_CHECKING:
+    from robsim.robots.base import Robot
+
 __all__ = ["scene_from_job", "normalize_suggestions"]
 
 CLEARANCE_CAP = 0.05
 """m: the clearance plot is exact up to this distance (farther is drawn at it)."""
 
 
-def scene_from_job(cell: Any, robot: Any, plan: Any, paths: list[Any], *, program_files: dict[str, str] | None = None,
+def scene_from_job(cell: Any, robot: Robot, plan: Any, paths: list[Any], *, program_files: dict[str, str] | None = None,
                    summary: dict[str, Any] | None = None, check: Any = None, world: Any = None,
                    brand: str | None = None, fps: float = 50.0, torques: Any = None,
                    clearance_samples: int = 3000) -> Scene:
@@ -94,7 +97,7 @@ def scene_from_job(cell: Any, robot: Any, plan: Any, paths: list[Any], *, progra
     ).validate()
 
 
-def _cell_bodies(cell: Any, robot: Any) -> tuple[list[Body], list[str], list[Edge]]:
+def _cell_bodies(cell: Any, robot: Robot) -> tuple[list[Body], list[str], list[Edge]]:
     """The robot with the cell's tool, the workpiece (placed by ``X_WO @ X_OK``) and the fixtures,
     in the world; the link names; the workpiece edges in the world (for picking)."""
     spec = cell.spec
@@ -116,7 +119,7 @@ def _cell_bodies(cell: Any, robot: Any) -> tuple[list[Body], list[str], list[Edg
     return bodies, link_names, edges
 
 
-def _path_views(robot: Any, plan: Any, paths: list[Any], X_WC: FloatArray, brand: str | None,
+def _path_views(robot: Robot, plan: Any, paths: list[Any], X_WC: FloatArray, brand: str | None,
                 summary_paths: list[Any]) -> tuple[list[PathView], list[dict[str, Any]]]:
     """One view (tool poses in the world, statuses, reasons, joints, flags) and one table row per path."""
     views, rows = [], []
@@ -132,7 +135,7 @@ def _path_views(robot: Any, plan: Any, paths: list[Any], X_WC: FloatArray, brand
     return views, rows
 
 
-def _motion(cell: Any, robot: Any, plan: Any, X_WC: FloatArray, fps: float,
+def _motion(cell: Any, robot: Robot, plan: Any, X_WC: FloatArray, fps: float,
             torques: Any) -> tuple[FloatArray, FloatArray, dict[str, Any]]:
     """``(frame_t, X_WL, motion)``: link poses at ``fps`` frames a second and the Scene's motion
     fields (joints and derivatives, TCP speed, instructions, torques, margins); the robot at the
@@ -160,7 +163,9 @@ def normalize_suggestions(items: Any) -> list[dict[str, Any]]:
     out = []
     for s in items or []:
         if isinstance(s, dict):
-            changes = s.get("changes") if isinstance(s.get("changes"), dict) else {}
+            changes = s.get("changes")
+            if not isinstance(changes, dict):
+                changes = {}
             out.append({"text": str(s.get("text", "")), "changes": {str(k): v for k, v in changes.items()},
                         "verified": s.get("verified") is True})
         else:
@@ -173,7 +178,7 @@ def _margins(spec: Any) -> dict[str, float]:
     return {"wrist": math.radians(float(spec.margins.wrist_deg)), "limit": math.radians(float(spec.margins.limit_deg))}
 
 
-def _config_texts(robot: Any, q: FloatArray, brand: str | None) -> list[str]:
+def _config_texts(robot: Robot, q: FloatArray, brand: str | None) -> list[str]:
     """The controller's configuration flags at each point with joints, as text ("" elsewhere)."""
     from robsim.program import brand_configs
 
@@ -210,6 +215,7 @@ def _events(check: Any, summary: dict[str, Any]) -> list[CollisionEvent]:
     out = []
     for e in summary.get("collisions") or []:
         if isinstance(e, dict) and len(e.get("pair") or ()) == 2:
+            e = cast("dict[str, Any]", e)  # summary.json's keys are strings
             out.append(CollisionEvent(float(e.get("t_start", e.get("t", 0.0))), (str(e["pair"][0]), str(e["pair"][1])),
                                       float(e.get("depth_m") or 0.0), float(e.get("t_end", e.get("t", 0.0)))))
     return out

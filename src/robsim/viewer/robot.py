@@ -53,7 +53,8 @@ def robot_bodies(robot, *, tool: tuple[np.ndarray, np.ndarray] | None = None, X_
     for i, lk in enumerate(gen):
         V, F = urdf[i] if urdf is not None else geometry.shapes_mesh(lk.shapes, sections=sections)
         V, F = decimate(V, F, max_faces)
-        bodies.append(Body(lk.name, V.astype(np.float64), F.astype(np.int64), tuple(map(float, lk.color)), link=i,
+        r, g, b = lk.color
+        bodies.append(Body(lk.name, V.astype(np.float64), F.astype(np.int64), (float(r), float(g), float(b)), link=i,
                            kind="robot"))
     names = [b.name for b in bodies] + ["flange"]
     if tool is None:
@@ -93,7 +94,8 @@ def _urdf_visuals(robot, links: int) -> list[tuple[FloatArray, np.ndarray]] | No
             m.apply_transform(g.X_LG)
             parts.append(m)
         m = trimesh.util.concatenate(parts)
-        out.append((np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64)))
+        V, F = m.vertices, m.faces  # type: ignore[attr-defined]  # trimesh annotates a Geometry; Trimesh parts give a Trimesh
+        out.append((np.asarray(V, dtype=np.float64), np.asarray(F, dtype=np.int64)))
     return out
 
 

@@ -357,20 +357,20 @@ class Scene:
         K = len(self.t)
         ki = np.unique(np.r_[np.arange(0, K, max(1, math.ceil(K / max_samples))), K - 1]) if K else np.zeros(0, int)
 
-        def take(a: np.ndarray | None, idx: np.ndarray, dec: int) -> np.ndarray | None:
-            return None if a is None else np.round(np.asarray(a, dtype=np.float64)[idx], dec)
+        def take(a: np.ndarray | None, idx: np.ndarray, dec: int) -> FloatArray | None:
+            return None if a is None else np.asarray(a, dtype=np.float64)[idx].round(dec)
 
         X = np.asarray(self.X_WL, dtype=np.float64)[fi]
-        X = np.concatenate([np.round(X[..., :3, :3], 6), np.round(X[..., :3, 3:], 5)], axis=-1)
+        X = np.concatenate([X[..., :3, :3].round(6), X[..., :3, 3:].round(5)], axis=-1)
         X = np.concatenate([X, np.broadcast_to([0.0, 0.0, 0.0, 1.0], X.shape[:-2] + (1, 4))], axis=-2)
         return dataclasses.replace(
             self,
-            bodies=[dataclasses.replace(b, vertices=np.round(np.asarray(b.vertices, dtype=np.float64), 5),
+            bodies=[dataclasses.replace(b, vertices=np.asarray(b.vertices, dtype=np.float64).round(5),
                                         faces=np.asarray(b.faces, dtype=np.int64)) for b in self.bodies],
-            frame_t=np.round(np.asarray(self.frame_t, dtype=np.float64)[fi], 4),
+            frame_t=np.asarray(self.frame_t, dtype=np.float64)[fi].round(4),
             X_WL=X,
-            t=np.round(np.asarray(self.t, dtype=np.float64)[ki], 4),
-            q=take(self.q, ki, 6),
+            t=np.asarray(self.t, dtype=np.float64)[ki].round(4),
+            q=np.asarray(self.q, dtype=np.float64)[ki].round(6),
             qd=take(self.qd, ki, 6),
             qdd=take(self.qdd, ki, 5),
             tcp_speed=take(self.tcp_speed, ki, 6),
@@ -378,13 +378,13 @@ class Scene:
             torque=take(self.torque, ki, 3),
             wrist_margin=take(self.wrist_margin, ki, 6),
             limit_margin=take(self.limit_margin, ki, 6),
-            clearance=None if self.clearance is None else np.round(np.asarray(self.clearance, dtype=np.float64), 6),
-            paths=[dataclasses.replace(p, X_WT=np.round(np.asarray(p.X_WT, dtype=np.float64), 5),
+            clearance=None if self.clearance is None else np.asarray(self.clearance, dtype=np.float64).round(6),
+            paths=[dataclasses.replace(p, X_WT=np.asarray(p.X_WT, dtype=np.float64).round(5),
                                        status=np.asarray(p.status, dtype=str),
-                                       points=None if p.points is None else np.round(np.asarray(p.points), 5),
-                                       q=None if p.q is None else np.round(np.asarray(p.q, dtype=np.float64), 7))
+                                       points=None if p.points is None else np.asarray(p.points).round(5),
+                                       q=None if p.q is None else np.asarray(p.q, dtype=np.float64).round(7))
                    for p in self.paths],
-            edges=[dataclasses.replace(e, points=np.round(np.asarray(e.points, dtype=np.float64), 5)) for e in self.edges],
+            edges=[dataclasses.replace(e, points=np.asarray(e.points, dtype=np.float64).round(5)) for e in self.edges],
         )
 
     def encode(self, *, fps: float = 25.0, max_samples: int = 3000) -> tuple[str, bytes]:

@@ -362,6 +362,7 @@ class ChainKinematics:
         X = as_poses(X_BF, "X_BF")
         L = self._check_limits(limits)
         lo, hi = L[:, 0], L[:, 1]
+        ref: FloatArray
         if near is None:
             ref = np.zeros(X.shape[:-2] + (n,))
         else:
