@@ -28,6 +28,7 @@ test: $(VENV)/.installed-dev
 
 lint: $(VENV)/.installed-dev
 	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/python -m mypy src
 
 # every benchmark, then all figures beside their targets (benchmarks/targets.yaml); exit 1 on a miss
 bench: $(VENV)/.installed
