@@ -1,16 +1,35 @@
-"""Atomic file output: every file RobSim writes goes through here.
+"""File output: every file RobSim writes goes through here, and its data is made plain first.
 
 A file is written to a temporary name in its own folder and renamed into place, so a failure
 never leaves a half-written output. New files get the usual mode under the umask (``mkstemp``
-alone would leave them 0600); a file that is replaced keeps its mode. This module imports
-nothing from RobSim, so any module may use it, as it may use ``spatial`` and ``errors``.
+alone would leave them 0600); a file that is replaced keeps its mode. :func:`plain` turns numpy
+arrays and scalars in nested data into the Python values JSON and YAML writers take. This module
+imports nothing from RobSim, so any module may use it, as it may use ``spatial`` and ``errors``.
 """
 
 from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+def plain(x: Any, leaf: Callable[[Any], Any] | None = None) -> Any:
+    """``x`` as plain Python data: dicts with ``str`` keys, lists for lists, tuples and numpy arrays,
+    Python numbers for numpy scalars; every other value (and each number) through ``leaf``, if given."""
+    if isinstance(x, dict):
+        return {str(k): plain(v, leaf) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [plain(v, leaf) for v in x]
+    if isinstance(x, np.ndarray):
+        return plain(x.tolist(), leaf)
+    if isinstance(x, np.generic):
+        x = x.item()
+    return x if leaf is None else leaf(x)
 
 
 def stage(path: str | os.PathLike[str], data: str | bytes) -> Path:

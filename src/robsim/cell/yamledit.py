@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from robsim import spatial
-from robsim._io import write_atomic
+from robsim._io import plain, write_atomic
 from robsim.errors import InputError, RobSimError
 
 __all__ = ["update_yaml_value", "write_yaml_value", "yaml_value", "pose_value_like", "check_plain_yaml", "node_at",
@@ -307,7 +307,7 @@ def update_yaml_value(
         new_data = yaml.safe_load(new)
     except yaml.YAMLError as exc:  # pragma: no cover - a bug of ours, not of the input
         raise RobSimError(f"updating {key!r} produced invalid YAML: {exc}") from None
-    if new_data != _set_path(old_data, parts, _plain(value)):
+    if new_data != _set_path(old_data, parts, plain(value)):
         raise RobSimError(f"updating {key!r} in {source_name} did not read back as written; file left unchanged.")
     return new
 
@@ -457,18 +457,6 @@ def _pose_mapping(old: dict[Any, Any], A: Any, xyz: list[float], ang: list[float
     if done and not (turned or position_only):  # the whole pose, also where the old value had no rotation
         new["rpy"] = [round(float(c), decimals + 2) + 0.0 for c in np.degrees(spatial.rpy_from_matrix(A[:3, :3]))]
     return new if done else None
-
-
-def _plain(v: Any) -> Any:
-    if isinstance(v, np.ndarray):
-        return v.tolist()
-    if isinstance(v, dict):
-        return {str(k): _plain(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_plain(x) for x in v]
-    if isinstance(v, np.generic):
-        return v.item()
-    return v
 
 
 def _set_path(data: Any, parts: list[str], value: Any) -> Any:

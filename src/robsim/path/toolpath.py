@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from robsim._io import write_atomic
+from robsim._io import plain, write_atomic
 from robsim.errors import InputError
 from robsim.spatial import FloatArray
 
@@ -140,25 +140,11 @@ class ToolPath:
             "convention": CONVENTION,
             "units": {"length": "mm", "angle": "deg"},
             "closed": self.closed,
-            "meta": _jsonable(self.meta),
+            "meta": plain(self.meta, lambda v: str(v) if isinstance(v, Path) else v),
             "columns": {k: (v.astype(int).tolist() if k in ("edge", "corner") else v.round(9).tolist())
                         for k, v in cols.items()},
         }
         return _atomic_write(Path(path), json.dumps(doc, indent=1) + "\n")
-
-
-def _jsonable(x: Any) -> Any:
-    if isinstance(x, dict):
-        return {str(k): _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return x.tolist()
-    if isinstance(x, (np.integer, np.floating, np.bool_)):
-        return x.item()
-    if isinstance(x, Path):
-        return str(x)
-    return x
 
 
 def _atomic_write(path: Path, text: str) -> Path:

@@ -32,6 +32,7 @@ from typing import Any
 
 import numpy as np
 
+from robsim._io import plain
 from robsim.errors import InputError
 from robsim.spatial import FloatArray
 
@@ -527,17 +528,14 @@ def _list(a: np.ndarray | None) -> list | None:
 
 def _jsonable(x: Any) -> Any:
     """Plain JSON values: numpy scalars/arrays to Python, floats rounded to 6 significant digits."""
-    if isinstance(x, dict):
-        return {str(k): _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return _jsonable(x.tolist())
-    if isinstance(x, (bool, np.bool_)):
-        return bool(x)
-    if isinstance(x, (int, np.integer)):
+    return plain(x, _json_leaf)
+
+
+def _json_leaf(x: Any) -> Any:
+    if isinstance(x, bool):
+        return x
+    if isinstance(x, int):
         return int(x)
-    if isinstance(x, (float, np.floating)):
-        v = float(x)
-        return float(f"{v:.6g}") if math.isfinite(v) else None
+    if isinstance(x, float):
+        return float(f"{x:.6g}") if math.isfinite(x) else None
     return x if x is None or isinstance(x, str) else str(x)
