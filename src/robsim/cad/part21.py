@@ -160,7 +160,11 @@ def check(path: str | Path, data: bytes | None = None) -> Part21:
     known = set(out.ids)
     if len(known) != len(out.ids):
         seen: set[int] = set()
-        twice = next(n for n in out.ids if n in seen or seen.add(n))  # type: ignore[func-returns-value]
+        twice = 0
+        for twice in out.ids:
+            if twice in seen:
+                break
+            seen.add(twice)
         out.problems.append(Problem(twice, out.line_of(twice) or 1, "is defined more than once"))
     dangling = {int(k) for k in _REF_ID.findall(body)} - known
     if dangling:

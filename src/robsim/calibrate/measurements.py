@@ -283,8 +283,14 @@ def _labels_and_roles(t: _Table) -> tuple[list[str] | None, list[str]]:
     return labels, roles
 
 
+def _joint_number(column: str) -> int:
+    """The joint number of a joint column (one ``_JOINT_RE`` matches); 0 for any other column."""
+    m = _JOINT_RE.match(column)
+    return int(m.group(1)) if m else 0
+
+
 def _joint_values(t: _Table, joint_cols: list[str], joint_units: str) -> FloatArray:
-    nums = [int(_JOINT_RE.match(c).group(1)) for c in joint_cols]  # type: ignore[union-attr]
+    nums = [_joint_number(c) for c in joint_cols]
     if nums != list(range(1, len(nums) + 1)):
         raise InputError(f"{t.path}: joint columns must be numbered 1..n, got {', '.join(joint_cols)}.")
     if joint_units not in ("deg", "rad"):
@@ -374,7 +380,7 @@ def read_measurements(
             raise InputError(f"{p} has no column {missing[0]!r}; its columns are {', '.join(t.header)}.")
         return Measurements("points", p, P=t.numeric(cols) / 1000.0, labels=labels, roles=roles)
 
-    joint_cols = sorted((c for c in t.header if _JOINT_RE.match(c)), key=lambda c: int(_JOINT_RE.match(c).group(1)))  # type: ignore[union-attr]
+    joint_cols = sorted((c for c in t.header if _JOINT_RE.match(c)), key=_joint_number)
     has_xyz = {"x", "y", "z"} <= hs
     if not has_xyz and joint_cols:
         return Measurements("joints", p, q=_joint_values(t, joint_cols, joint_units), labels=labels, roles=roles)

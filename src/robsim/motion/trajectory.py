@@ -154,9 +154,9 @@ class Trajectory:
             qs.append(p.q[sl])
             qds.append(p.qd[sl])
             qdds.append(p.qdd[sl])
-            if has_tcp:
-                Xs.append(p.X_BT[sl])  # type: ignore[index]
-                vs.append(p.tcp_speed[sl])  # type: ignore[index]
+            if has_tcp and p.X_BT is not None and p.tcp_speed is not None:
+                Xs.append(p.X_BT[sl])
+                vs.append(p.tcp_speed[sl])
             segs.append(p.segment[sl] + len(names))
             ins.append(p.instruction[sl])
             procs.append(p.process[sl])

@@ -75,8 +75,9 @@ def _table() -> dict[str, Brand]:
         if cb["at"] not in _AT or d.get("joint_coupling") not in (None, *_COUPLING) or \
                 d.get("native_flange") not in (None, *_FLANGE):
             raise ValueError(f"{BRANDS_FILE}: brand {name!r} has a value RobSim does not know")
+        r, g, b = (float(c) for c in d["color"])
         out[str(name)] = Brand(str(name), cb["at"], cb["status"], cb["source"], d.get("joint_coupling"),
-                               d.get("native_flange"), tuple(float(c) for c in d["color"]))  # type: ignore[arg-type]
+                               d.get("native_flange"), (r, g, b))
     return out
 
 

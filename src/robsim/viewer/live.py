@@ -111,7 +111,8 @@ def check_address(host: str, port: int, *, allow_remote: bool = False) -> None:
 
 
 def _u8(rgb: tuple[float, float, float]) -> tuple[int, int, int]:
-    return tuple(int(round(255 * float(c))) for c in rgb)  # type: ignore[return-value]
+    r, g, b = (int(round(255 * float(c))) for c in rgb)
+    return r, g, b
 
 
 def pick_edge(edges: list[Edge], point: np.ndarray, *, tol: float = 0.01) -> tuple[Edge, float] | None:
