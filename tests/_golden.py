@@ -20,8 +20,10 @@ from pathlib import Path
 
 import pytest
 
+import _paths
+
 SWITCH = "ROBSIM_UPDATE_GOLDEN"
-GOLDEN = Path(__file__).resolve().parent / "golden"
+GOLDEN = _paths.GOLDEN
 NOTES = "README.md"
 BLOCK_LINES = 256
 DIGEST_SUFFIX = ".digest"

@@ -7,13 +7,14 @@ import subprocess
 import sys
 from pathlib import Path
 
+import ezdxf
 import numpy as np
 import pytest
 
 import robsim.cad
+from _paths import ROOT
 from robsim.errors import InputError
 
-ROOT = Path(__file__).resolve().parents[1]
 NIST = ROOT / "tests" / "data" / "nist"  # copies of the NIST parts, see tests/data/nist/SOURCES.txt
 CTC01 = NIST / "nist_ctc_01_asme1_rd.stp"
 DEMO = ROOT / "src" / "robsim" / "data" / "demo" / "cover.step"
@@ -40,7 +41,6 @@ def test_missing_empty_directory_and_unknown_type(tmp_path):
 
 
 def test_corrupt_and_truncated_step(tmp_path):
-    pytest.importorskip("OCP")
     text = CTC01.read_text(encoding="latin-1")
     lines = text.splitlines()
     cases = {
@@ -57,7 +57,6 @@ def test_corrupt_and_truncated_step(tmp_path):
 
 
 def test_truncated_and_crashing_steps_do_not_crash_a_fresh_process(tmp_path):
-    pytest.importorskip("OCP")
     p = tmp_path / "half.stp"
     p.write_bytes(CTC01.read_bytes()[:120_000])
     # the repro: the kernel itself dies with SIGSEGV on this point (rc 139 before)
@@ -80,7 +79,6 @@ def test_truncated_and_crashing_steps_do_not_crash_a_fresh_process(tmp_path):
 
 
 def test_empty_and_broken_meshes(tmp_path):
-    pytest.importorskip("trimesh")
     (tmp_path / "empty.stl").write_text("solid x\nendsolid x\n")
     with pytest.raises(InputError, match=r"empty\.stl: the mesh contains no triangles"):
         robsim.cad.load(tmp_path / "empty.stl")
@@ -106,7 +104,6 @@ def test_empty_and_broken_meshes(tmp_path):
 
 
 def test_dxf_without_geometry_and_not_a_dxf(tmp_path):
-    ezdxf = pytest.importorskip("ezdxf")
     doc = ezdxf.new()
     doc.modelspace().add_text("no geometry here")
     doc.modelspace().add_point((1, 2))
@@ -123,7 +120,6 @@ def test_dxf_without_geometry_and_not_a_dxf(tmp_path):
 
 
 def test_unknown_ids_empty_selection_and_bad_numbers():
-    pytest.importorskip("OCP")
     import robsim.path as rp
 
     wp = robsim.cad.load(NIST / "nist_ftc_11_asme1_rb.stp")
@@ -161,7 +157,6 @@ def _damaged(tmp_path: Path, source: Path, old: str, new: str) -> Path:
 
 
 def test_garbled_advanced_face_is_refused_unless_a_partial_model_is_allowed(tmp_path):
-    pytest.importorskip("OCP")
     from robsim.errors import DamagedFileError
 
     good = robsim.cad.load(DEMO)
@@ -177,7 +172,6 @@ def test_garbled_advanced_face_is_refused_unless_a_partial_model_is_allowed(tmp_
 
 
 def test_bare_words_in_a_point_never_crash_the_process(tmp_path):
-    pytest.importorskip("OCP")
     from robsim.cad import occ
     from robsim.errors import DamagedFileError
 
@@ -193,7 +187,6 @@ def test_bare_words_in_a_point_never_crash_the_process(tmp_path):
 
 
 def test_damaged_nist_parts_name_the_entity_and_line(tmp_path):
-    pytest.importorskip("OCP")
     from robsim.errors import DamagedFileError
 
     ftc11 = NIST / "nist_ftc_11_asme1_rb.stp"

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import ezdxf
 import numpy as np
 import pytest
+import trimesh
 
 
 @pytest.fixture(scope="module")
 def mesh_dir(tmp_path_factory):
-    trimesh = pytest.importorskip("trimesh")
     d = tmp_path_factory.mktemp("mesh")
     box = trimesh.creation.box((40.0, 20.0, 10.0))  # mm
     for ext in ("stl", "obj", "ply", "glb"):
@@ -77,7 +78,6 @@ def test_cylinder_mesh_rims_are_closed_polylines(mesh_dir):
 
 @pytest.fixture(scope="module")
 def dxf_file(tmp_path_factory):
-    ezdxf = pytest.importorskip("ezdxf")
     doc = ezdxf.new()
     doc.header["$INSUNITS"] = 4  # mm
     msp = doc.modelspace()
@@ -183,7 +183,6 @@ def test_dxf_adaptive_sampling_meets_the_chord_tolerance(dxf_file):
 
 
 def test_open_mesh_boundary_is_one_closed_loop_and_ids_are_stable(tmp_path):
-    trimesh = pytest.importorskip("trimesh")
     import robsim.cad
     import robsim.path as rp
 
@@ -214,7 +213,6 @@ def test_open_mesh_boundary_is_one_closed_loop_and_ids_are_stable(tmp_path):
 
 
 def test_dxf_3d_polyline(tmp_path):
-    ezdxf = pytest.importorskip("ezdxf")
     import robsim.cad
     import robsim.path as rp
 

@@ -3,15 +3,15 @@
 from __future__ import annotations
 
 import ast
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from _paths import ROOT
 from robsim.cad.workpiece import Workpiece
 from robsim.errors import InputError
 
-SRC = Path(__file__).resolve().parents[1] / "src" / "robsim" / "cad"
+SRC = ROOT / "src" / "robsim" / "cad"
 
 
 def test_workpiece_imports_no_reader():
@@ -44,7 +44,6 @@ def test_the_mesher_is_called_once_per_deflection():
 
 
 def test_a_kernel_box_is_meshed_and_bounded_by_the_kernel():
-    pytest.importorskip("OCP")
     from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
 
     from robsim.cad.occ import from_shape

@@ -336,7 +336,6 @@ def test_fixtures_need_no_edges_and_their_errors_name_the_key(tmp_path):
 
 
 def test_a_damaged_workpiece_needs_allow_partial_and_becomes_a_warning(tmp_path):
-    pytest.importorskip("OCP")
     text = (DEMO / "cover.step").read_text(encoding="latin-1")
     (tmp_path / "cover.step").write_text(text.replace("#553 = ADVANCED_FACE('',", "#553 = ADVANCED_FACE(#x,'',"),
                                          encoding="latin-1")

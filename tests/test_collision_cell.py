@@ -2,22 +2,18 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-cell_mod = pytest.importorskip("robsim.cell", reason="robsim.cell is not on this branch yet")
+from _paths import ROOT
+from robsim import cell as cell_mod
+from robsim.collision import CollisionWorld
 
-from robsim.collision import CollisionWorld  # noqa: E402
-
-DEMO = Path(__file__).resolve().parents[1] / "src" / "robsim" / "data" / "demo" / "cell.yaml"
+DEMO = ROOT / "src" / "robsim" / "data" / "demo" / "cell.yaml"
 
 
 @pytest.fixture(scope="module")
 def demo():
-    if not DEMO.is_file():
-        pytest.skip(f"demo cell {DEMO} is absent")
     cell = cell_mod.load(DEMO)
     return cell, CollisionWorld.from_cell(cell)
 

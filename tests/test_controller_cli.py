@@ -6,10 +6,8 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("pyftpdlib")
-
-from robsim.cli import main  # noqa: E402
-from servers.ftp_server import FtpServer  # noqa: E402
+from robsim.cli import main
+from servers.ftp_server import FtpServer
 
 
 @pytest.fixture

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from _paths import ROOT
 from robsim.controller import parse_url, upload
 from robsim.controller.common import Options, SafeLog, confirm_motion, get_password, is_connection_error, with_retries
 from robsim.errors import ControllerError, InputError
@@ -239,7 +240,7 @@ def test_package_imports_only_errors_from_robsim() -> None:
         "import sys; import robsim.controller, robsim.controller.ftp, robsim.controller.ur, robsim.controller.rws; "
         "print(sorted(m for m in sys.modules if m.startswith('robsim')))"
     )
-    src = Path(__file__).resolve().parents[1] / "src"
+    src = ROOT / "src"
     out = subprocess.run(
         [sys.executable, "-c", code], capture_output=True, text=True, check=True, env={"PYTHONPATH": str(src), "PATH": ""}
     ).stdout

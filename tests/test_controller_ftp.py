@@ -7,12 +7,10 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("pyftpdlib")
-
-from robsim.controller import upload  # noqa: E402
-from robsim.controller.ftp import temp_name  # noqa: E402
-from robsim.errors import ControllerError, InputError  # noqa: E402
-from servers.ftp_server import FtpServer  # noqa: E402
+from robsim.controller import upload
+from robsim.controller.ftp import temp_name
+from robsim.errors import ControllerError, InputError
+from servers.ftp_server import FtpServer
 
 PASSWORD = "correct-pw"
 

@@ -21,18 +21,20 @@ import socket
 import struct
 import threading
 import time
-from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from _paths import ARTIFACTS
 from robsim.controller import parse_url, upload
 from robsim.controller.common import Deadline, ProtocolError
 from robsim.controller.ftp import _FTP
 from robsim.controller.rws import parse_response
 from robsim.controller.ur import DashboardClient, PrimaryMonitor, parse_robot_message, parse_robot_mode_data, parse_robot_state
 from robsim.errors import ControllerError, InputError, RobSimError
+
+pytestmark = pytest.mark.xdist_group("controller_fuzz")  # one worker counts every outcome (--dist loadgroup)
 
 OUTCOMES: collections.Counter[str] = collections.Counter()
 EXAMPLES: dict[str, str] = {}
@@ -322,12 +324,18 @@ def test_whole_upload_against_replayed_bytes(replay: Replay, tmp_path_factory, s
         assert "fuzz-secret" not in str(exc)
 
 
-def test_outcome_classes_were_met() -> None:
-    """The generators reach more than one outcome per target (runs after the fuzz tests above)."""
-    if not OUTCOMES:
-        pytest.skip("run with the fuzz tests above")
-    for target in ("url", "http", "ftp reader", "ur primary", "ur dashboard"):
+def test_outcome_classes_were_met(request: pytest.FixtureRequest) -> None:
+    """The generators reach more than one outcome per target. The fuzz tests above count them; a
+    target whose test has not run in this process (this test alone, another xdist worker) runs here."""
+    fuzz = {"url": lambda: (test_url_parser(), test_url_parser_on_any_text()), "http": test_http_answer_parser,
+            "ftp reader": lambda: test_ftp_reply_reader(replay=request.getfixturevalue("replay")),
+            "ur primary": lambda: test_ur_primary_reader(replay=request.getfixturevalue("replay")),
+            "ur dashboard": lambda: test_ur_dashboard_reader(replay=request.getfixturevalue("replay"))}
+    for target, run in fuzz.items():
+        if not any(k.startswith(target + ":") for k in OUTCOMES):
+            run()
+    for target in fuzz:
         assert sum(1 for k in OUTCOMES if k.startswith(target + ":")) >= 2, dict(OUTCOMES)
-    report = Path(__file__).resolve().parent / "artifacts" / "controller_fuzz_outcomes.txt"
+    report = ARTIFACTS / "controller_fuzz_outcomes.txt"
     report.parent.mkdir(exist_ok=True)
     report.write_text("".join(f"{v:6d}  {k}\n        e.g. {EXAMPLES.get(k, '-')}\n" for k, v in sorted(OUTCOMES.items())))

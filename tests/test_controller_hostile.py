@@ -13,13 +13,11 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("pyftpdlib")
-
-from robsim.cli import main  # noqa: E402
-from servers.certs import self_signed  # noqa: E402
-from servers.ftp_server import FtpServer  # noqa: E402
-from servers.rws_server import RwsServer  # noqa: E402
-from servers.ur_server import URSimulator  # noqa: E402
+from robsim.cli import main
+from servers.certs import self_signed
+from servers.ftp_server import FtpServer
+from servers.rws_server import RwsServer
+from servers.ur_server import URSimulator
 
 SECRET = "s3cret-Pa55"
 

@@ -25,15 +25,15 @@ import time
 from collections import Counter
 from pathlib import Path
 
+import ezdxf
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-hypothesis = pytest.importorskip("hypothesis")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
+from _paths import ROOT
 
 pytestmark = pytest.mark.skipif(not hasattr(os, "fork"), reason="the cases run in forked processes")
 
-ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data"
 DEMO = ROOT / "src" / "robsim" / "data" / "demo"
 EXAMPLES = int(os.environ.get("ROBSIM_FUZZ_EXAMPLES", "6"))
@@ -211,7 +211,6 @@ def _step(old: str, new: str, source: Path = DATA / "nist" / "nist_ftc_11_asme1_
 
 
 def _dxf_nan() -> str:
-    ezdxf = pytest.importorskip("ezdxf")
     import io
 
     doc = ezdxf.new()

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from _motion_cases import X_FT_STRAIGHT, X_FT_TORCH, circle, line_through_wrist_singularity
+from _paths import ROOT
 from robsim import robots, spatial
 from robsim.errors import InputError
 from robsim.motion import moves
@@ -167,16 +168,12 @@ def test_ptp_target_picks_the_nearest_solution(irb2400):
 
 
 def test_plan_cell_with_the_demo_part(tmp_path):
-    """Cell file -> CAD -> tool paths -> plan -> timing, on the shipped demo part (needs robsim.cad/path)."""
-    import importlib.util
+    """Cell file -> CAD -> tool paths -> plan -> timing, on the shipped demo part."""
     import shutil
-    from pathlib import Path
 
-    if importlib.util.find_spec("robsim.path") is None or importlib.util.find_spec("robsim.cad") is None:
-        pytest.skip("robsim.cad / robsim.path are not in this tree yet")
     from robsim import cell as rcell
 
-    part = Path(__file__).resolve().parents[1] / "src" / "robsim" / "data" / "demo" / "cover.step"
+    part = ROOT / "src" / "robsim" / "data" / "demo" / "cover.step"
     shutil.copy(part, tmp_path / "cover.step")
     (tmp_path / "cell.yaml").write_text(
         "robot: {id: abb_irb2400_10, home: [0, 0, 0, 0, 30, 0]}\n"

@@ -2,16 +2,15 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 import yaml
 
 import robsim
+from _paths import DATA
 from robsim import spatial as sp
 
-OPW_CASES = Path(__file__).resolve().parent / "data" / "opw" / "cases.yaml"  # see SOURCE.txt there
+OPW_CASES = DATA / "opw" / "cases.yaml"  # see SOURCE.txt there
 
 # reference solutions with J5 = +-180 deg that are wrong upstream (tests/data/opw/SOURCE.txt)
 BAD_CASES = {84, 215, 505, 875, 1007, 1069, 1080, 1241, 1500, 1600, 1645, 1957, 2028}

@@ -6,8 +6,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-pytest.importorskip("OCP")
-
 
 def _workpiece(curves_and_ranges):
     from OCP.BRep import BRep_Builder

@@ -2,17 +2,14 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+from _paths import ROOT
+
 NIST = ROOT / "tests" / "data" / "nist"  # copies of the NIST parts, see tests/data/nist/SOURCES.txt
 PARTS = sorted(p.name for p in NIST.glob("*.stp"))
 
-
-pytest.importorskip("OCP")
 
 
 @pytest.fixture(scope="module", params=PARTS)

@@ -2,16 +2,12 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-pytest.importorskip("OCP")
+from _paths import ROOT
+from robsim.errors import InputError
 
-from robsim.errors import InputError  # noqa: E402
-
-ROOT = Path(__file__).resolve().parents[1]
 NIST = ROOT / "tests" / "data" / "nist"  # copies of the NIST parts, see tests/data/nist/SOURCES.txt
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 from pathlib import Path
 
@@ -9,22 +11,27 @@ import numpy as np
 import pytest
 
 import robsim
+from _demo import write_language
+from _paths import ROOT
 from robsim import pipeline, post
 from robsim.cli import main
 
-ROOT = Path(__file__).resolve().parents[1]
 DEMO = Path(robsim.__file__).with_name("data") / "demo" / "cell.yaml"
 NIST_CELL = ROOT / "tests" / "data" / "nist_cell" / "cell.yaml"
 
 
 @pytest.fixture(scope="module")
-def demo_run(tmp_path_factory):
-    out = tmp_path_factory.mktemp("demo")
-    return pipeline.run(DEMO, out), out
+def cli_demo(tmp_path_factory):
+    """``robsim demo --json`` run once: (exit code, what it printed, its output folder)."""
+    out = tmp_path_factory.mktemp("cli_demo")
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        code = main(["demo", "--out", str(out), "--json"])
+    return code, printed.getvalue(), out
 
 
-def test_demo_plans_cleanly_and_writes_every_output(demo_run):
-    res, out = demo_run
+def test_demo_plans_cleanly_and_writes_every_output(demo_job):
+    res, out = demo_job
     s = res.summary
     assert res.exit_code == 0 and s["status"] == "ok"
     assert s["robot"] == "abb_irb2400_10" and s["language"] == "abb"
@@ -52,20 +59,26 @@ def test_demo_plans_cleanly_and_writes_every_output(demo_run):
     assert text.count("SetDO doTorch, 1;") == 3 and text.count("SetDO doTorch, 0;") == 3
 
 
-def test_second_run_is_byte_identical(demo_run, tmp_path):
-    res, out = demo_run
-    again = pipeline.run(DEMO, tmp_path)
-    assert again.exit_code == 0
-    assert again.summary["files"] == res.summary["files"]
-    for f in again.summary["files"]:
-        assert (tmp_path / f).read_bytes() == (out / f).read_bytes(), f
+def test_second_run_is_byte_identical(demo_job, cli_demo):
+    """Two runs of the demo (``pipeline.run`` and the CLI's ``robsim demo``) write the same bytes."""
+    res, out = demo_job
+    code, _, again = cli_demo
+    assert code == 0
+    files = json.loads((again / "summary.json").read_text())["files"]
+    assert files == res.summary["files"] and sorted(p.name for p in again.iterdir()) == sorted({f.split("/")[0] for f in files})
+    for f in files:
+        assert (again / f).read_bytes() == (out / f).read_bytes(), f
 
 
 @pytest.mark.parametrize("lang", [n for n in post.names() if n != "abb"])
-def test_demo_in_every_language_reads_back_on_the_virtual_controller(lang, tmp_path):
-    res = pipeline.run(DEMO, tmp_path, brand=lang, report=False)
-    rb = res.summary["readback"]
-    assert res.exit_code == 0 and res.summary["language"] == lang
+def test_demo_in_every_language_reads_back_on_the_virtual_controller(lang, demo_job, tmp_path):
+    """``robsim demo --brand <lang>``: the demo's one plan written in ``lang`` (``_demo``; ``pipeline.run``
+    with a brand is run end to end on the NIST cell below)."""
+    res, _ = demo_job
+    s = write_language(res, lang, tmp_path)
+    rb = s["readback"]
+    assert res.exit_code == 0 and s["language"] == lang and s["status"] == "ok"
+    assert s["programs"] and all((tmp_path / f).is_file() for f in s["programs"])
     assert rb["ok"], rb
     assert rb["targets"] == rb["targets_read"] > 100
     assert rb["max_position_error_mm"] < 0.01 and rb["max_angle_error_deg"] < 0.01 and rb["max_joint_error_deg"] < 0.01
@@ -80,10 +93,11 @@ def test_nist_part_cell(lang, tmp_path):
     assert s["readback"]["ok"]
 
 
-def test_cli_demo_and_json(tmp_path, capsys):
-    assert main(["demo", "--out", str(tmp_path), "--json"]) == 0
-    s = json.loads(capsys.readouterr().out)
-    assert s["status"] == "ok" and s == json.loads((tmp_path / "summary.json").read_text())
+def test_cli_demo_and_json(cli_demo):
+    code, printed, out = cli_demo
+    assert code == 0
+    s = json.loads(printed)
+    assert s["status"] == "ok" and s == json.loads((out / "summary.json").read_text())
 
 
 def _cell(tmp_path: Path, extra: str = "", select: str = "{face_loop: {face: 4, loop: outer}}",

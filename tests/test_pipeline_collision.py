@@ -31,13 +31,13 @@ def _two_path_cell(tmp_path: Path, fixture: str = "") -> Path:
     return p
 
 
-def test_demo_is_collision_free_and_the_report_says_so(tmp_path, browser):
-    res = pipeline.run(DEMO / "cell.yaml", tmp_path)
+def test_demo_is_collision_free_and_the_report_says_so(demo_job, browser):
+    res, out = demo_job
     s = res.summary
     assert s["status"] == "ok" and s["collisions"] == []
     assert 0.001 < s["min_clearance_m"] < 0.2
     page = browser.new_page()
-    page.goto((tmp_path / "report.html").as_uri())
+    page.goto((out / "report.html").as_uri())
     page.wait_for_function("window.robsim && (window.robsim.plotsReady || window.robsim.error)", timeout=120000)
     text = page.inner_text("#collision-table")
     page.close()

@@ -82,6 +82,7 @@ def test_two_paths_get_one_combined_change_and_no_path_gets_worse(tmp_path):
     done = pipeline.run(_apply(cell, job["changes"], "job.yaml"), tmp_path / "b", report=False)
     assert done.exit_code == 0 and _statuses(done.summary) == ["ok", "ok"]
     # every per-path suggestion holds what it says: that path ok, no other path worse
+    assert all(p["suggestions"] for p in s["paths"])  # each path has its own (the loop below checks something)
     checked = set()
     for k, p in enumerate(s["paths"]):
         for sug in p["suggestions"]:

@@ -3,18 +3,18 @@
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+import _paths
 from post2_programs import assert_same_moves, check_golden, io_sequence, line_program, reference_program
 from robsim import post
 from robsim.errors import InputError
 from robsim.post import kawasaki
 from robsim.program import JointTarget, MoveJ, Target
 
-GOLDEN = Path(__file__).resolve().parent / "golden" / "kawasaki"
+GOLDEN = _paths.GOLDEN / "kawasaki"
 
 
 def _lines(out: dict[str, str]) -> list[str]:

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+import _paths
 from post2_programs import assert_same_moves, check_golden, io_sequence, line_program, reference_program
 from robsim import post
 from robsim import spatial as sp
@@ -15,7 +15,7 @@ from robsim.errors import InputError
 from robsim.post import mitsubishi
 from robsim.program import Target
 
-GOLDEN = Path(__file__).resolve().parent / "golden" / "mitsubishi"
+GOLDEN = _paths.GOLDEN / "mitsubishi"
 
 
 def _steps(text: str) -> list[str]:

@@ -4,18 +4,18 @@ from __future__ import annotations
 
 import re
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+import _paths
 from post2_programs import assert_same_moves, check_golden, io_sequence, line_program, reference_program
 from robsim import post
 from robsim.errors import InputError
 from robsim.post import staubli
 from robsim.program import MoveJ, MoveL
 
-GOLDEN = Path(__file__).resolve().parent / "golden" / "staubli"
+GOLDEN = _paths.GOLDEN / "staubli"
 _NOT_VAL3 = re.compile(r"WAIT FOR|TIMEOUT\s*=|OUT\[|\bMOVE\b|:=|;\s*$", re.MULTILINE)
 
 

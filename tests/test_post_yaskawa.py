@@ -3,18 +3,18 @@
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+import _paths
 from post2_programs import assert_same_moves, check_golden, io_sequence, line_program, reference_program
 from robsim import post
 from robsim.errors import InputError
 from robsim.post import yaskawa
 from robsim.program import JointTarget, MoveJ, Program, Speed, Target, Tool
 
-GOLDEN = Path(__file__).resolve().parent / "golden" / "yaskawa"
+GOLDEN = _paths.GOLDEN / "yaskawa"
 PPD = (1000.0, 1000.0, 1000.0, 500.0, 500.0, 250.0)
 """Placeholder pulses per degree for the golden file (not a real robot's numbers)."""
 

@@ -107,8 +107,6 @@ def test_brand_configs_equal_per_point_brand_config(rid: str) -> None:
     from robsim import robots
     from robsim.program import brand_configs
 
-    if rid not in robots.names():
-        pytest.skip(f"{rid} is not in this robot library")
     r = robots.load(rid)
     rng = np.random.default_rng(3)
     lim = np.asarray(r.joint_limits)

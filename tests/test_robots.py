@@ -77,11 +77,17 @@ def test_jacobian_equals_finite_differences(rid):
 def test_property_random_joints_round_trip(rid, seed):
     r = robsim.robots.load(rid)
     q = r.random_joints(1, seed=seed)
-    if len(_well_conditioned(r, q)) == 0:
-        return
+    conditioned = len(_well_conditioned(r, q)) == 1
     q = q[0]
-    Q = r.ik(r.fk(q), near=q)
-    assert np.nanmin(np.abs(Q - q).max(axis=1)) < 1e-9
+    X = r.fk(q)
+    Q = r.ik(X, near=q)
+    ok = ~np.isnan(Q[:, 0])
+    assert ok.any()
+    # every solution reaches the pose, near the elbow or shoulder singularity too
+    Xs = r.fk(Q[ok])
+    assert np.abs(Xs[:, :3, 3] - X[:3, 3]).max() < 1e-9 and sp.angle_distance(Xs, X).max() < 1e-9
+    # the joints themselves follow from the pose only away from those two (see _well_conditioned)
+    assert not conditioned or np.abs(Q[ok] - q).max(axis=1).min() < 1e-9
 
 
 def test_vendor_anchor_poses():

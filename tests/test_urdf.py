@@ -8,17 +8,19 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import trimesh
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from _paths import DATA, ROOT
 from robsim.errors import InputError
 from robsim.robots.chain import ChainKinematics
 from robsim.robots.urdf import UrdfModel, load_urdf
 from robsim.spatial import angle_distance, pose, position_distance, rot_y, rot_z
 
-DATA = Path(__file__).resolve().parent / "data"
+DATA = DATA
 KR6_URDF = DATA / "kr6_r700_sixx" / "urdf" / "kr6_r700_sixx.urdf"
-LIBRARY = Path(__file__).resolve().parents[1] / "src" / "robsim" / "robots" / "library"
+LIBRARY = ROOT / "src" / "robsim" / "robots" / "library"
 
 # KUKA KR 6 R700 sixx OPW set (robots.yaml kuka_kr6_r700_sixx; Jmeyer1292/opw_kinematics
 # opw_parameters_examples.h makeKukaKR6_R700_sixx)
@@ -144,7 +146,6 @@ def test_kr6_geometry(kr6: UrdfModel) -> None:
 
 
 def test_kr6_meshes_load_with_trimesh(kr6: UrdfModel) -> None:
-    trimesh = pytest.importorskip("trimesh")
     for vis, col in zip(kr6.visuals, kr6.collisions, strict=True):
         for g in (vis[0], col[0]):
             if g.kind == "mesh":
@@ -492,8 +493,6 @@ def test_numeric_ik_finds_the_closed_form_solutions(kr6: UrdfModel) -> None:
     # most of the closed-form set (93 % over 500 targets when measured)
     from robsim import robots
 
-    if "kuka_kr6_r700_sixx" not in robots.names():
-        pytest.skip("the robot library has no kuka_kr6_r700_sixx")
     ref = robots.load("kuka_kr6_r700_sixx")
     q = ref.random_joints(100, seed=14)
     X = ref.fk(q)

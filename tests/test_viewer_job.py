@@ -11,26 +11,22 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from _paths import ROOT
 from _viewer_pages import empty_spot, hover_point, move, open_report, point_panel
+from robsim import pipeline
+from robsim.dynamics import trajectory_torques
+from robsim.program import brand_configs
+from robsim.viewer.job import CLEARANCE_CAP, scene_from_job
+from robsim.viewer.report import write_report
+from robsim.viewer.scene import STATUSES
 
-pipeline = pytest.importorskip("robsim.pipeline", reason="robsim.pipeline is not on this branch yet")
-
-from robsim.dynamics import trajectory_torques  # noqa: E402
-from robsim.program import brand_configs  # noqa: E402
-from robsim.viewer.job import CLEARANCE_CAP, scene_from_job  # noqa: E402
-from robsim.viewer.report import write_report  # noqa: E402
-from robsim.viewer.scene import STATUSES  # noqa: E402
-
-DEMO = Path(__file__).resolve().parents[1] / "src" / "robsim" / "data" / "demo" / "cell.yaml"
+DEMO = ROOT / "src" / "robsim" / "data" / "demo" / "cell.yaml"
 HOSTILE = "</script><img src=x onerror=alert(1)>"
 
 
 @pytest.fixture(scope="module")
-def job(tmp_path_factory):
-    if not DEMO.is_file():
-        pytest.skip("the demo cell is not on this branch yet")
-    out = tmp_path_factory.mktemp("job")
-    res = pipeline.run(DEMO, out, report=True)
+def job(demo_job):
+    res, out = demo_job
     torques = trajectory_torques(res.robot, res.trajectory, payload_mass=res.cell.tool_mass, payload_com=res.cell.tool_com)
     scene = scene_from_job(res.cell, res.robot, res.plan, res.paths, program_files=res.program_text, summary=res.summary,
                            torques=torques)

@@ -7,12 +7,11 @@ import socket
 
 import numpy as np
 import pytest
+import trimesh
 
 from robsim.viewer.example import example_scene
 from robsim.viewer.live import _decimate, _ray_hit, _sticks, pick_edge, serve
 from robsim.viewer.scene import Edge
-
-pytest.importorskip("viser", reason="viser is not installed: live viewer tests skipped")
 
 
 def _free_port() -> int:
@@ -43,7 +42,6 @@ def test_pick_edge_nearest_within_tolerance():
 
 
 def test_decimate_keeps_the_shape_within_budget():
-    trimesh = pytest.importorskip("trimesh")
     m = trimesh.creation.icosphere(subdivisions=5, radius=0.1)  # 20480 faces
     V, F = _decimate(m.vertices, m.faces, 2000)
     assert 300 < len(F) <= 2000 and V.dtype == np.float32 and F.dtype == np.uint32

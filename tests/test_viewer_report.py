@@ -6,11 +6,11 @@ import dataclasses
 import io
 import json
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from _paths import DATA
 from _viewer_pages import empty_spot, hover_point, move, open_report, point_panel
 from robsim.errors import InputError
 from robsim.spatial import pose, rot_y
@@ -337,7 +337,6 @@ def test_every_user_string_is_text_in_the_page(scene, browser, tmp_path, artifac
 def test_the_live_viewer_draws_the_reports_robot(scene):
     """One source for the robot's display geometry: the live viewer gets the report's triangles,
     colours and link frames for every link and the tool, and the tool is the collision check's torch."""
-    pytest.importorskip("viser")
     import socket
 
     from robsim.robots import geometry
@@ -376,7 +375,7 @@ def test_a_urdf_robot_is_drawn_with_its_visual_meshes():
     from robsim.robots.urdf import load_urdf
     from robsim.viewer.robot import robot_bodies
 
-    urdf = Path(__file__).parent / "data" / "kr6_r700_sixx" / "urdf" / "kr6_r700_sixx.urdf"
+    urdf = DATA / "kr6_r700_sixx" / "urdf" / "kr6_r700_sixx.urdf"
     r = robots.load(str(urdf))
     bodies, names = robot_bodies(r)
     model = load_urdf(urdf)
