@@ -1,4 +1,4 @@
-"""TOY: a tenth controller language that lives outside the package (``tests/test_post_registry.py``).
+"""TOY: a tenth controller language that lives outside the package (``tests/post/test_post_registry.py``).
 
 It shows what a new language needs: one module with a ``LANGUAGE`` declaration, ``write`` and
 ``read``, plus the flag rule of its maker, registered with ``robsim.post.register`` and

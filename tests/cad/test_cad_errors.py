@@ -113,7 +113,7 @@ def test_dxf_without_geometry_and_not_a_dxf(tmp_path):
     (tmp_path / "bad.dxf").write_text("not a dxf\n")
     with pytest.raises(InputError, match=r"bad\.dxf: not a readable DXF"):
         robsim.cad.load(tmp_path / "bad.dxf")
-    # cut inside the header (found by tests/test_fuzz_hostile.py): ezdxf raises StopIteration
+    # cut inside the header (found by tests/cli/test_cli_job_hostile.py): ezdxf raises StopIteration
     (tmp_path / "cut.dxf").write_bytes(b"  0\nSECTION\n  2\nHEADER\n  9\n$ACADVER\n  1\nAC1027\n  9")
     with pytest.raises(InputError, match=r"cut\.dxf: not a readable DXF file \(StopIteration\)"):
         robsim.cad.load(tmp_path / "cut.dxf")

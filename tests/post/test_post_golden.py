@@ -1,6 +1,6 @@
 """Golden files: the section 0 reference program in every language of this module, byte for byte.
 
-Regenerate after a reviewed change with ``ROBSIM_UPDATE_GOLDEN=1 pytest tests/test_post_golden.py`` (``_golden``).
+Regenerate after a reviewed change with ``ROBSIM_UPDATE_GOLDEN=1 pytest tests/post/test_post_golden.py`` (``_golden``).
 Each ``tests/golden/<lang>/README.md`` names the manual section behind every construct.
 """
 

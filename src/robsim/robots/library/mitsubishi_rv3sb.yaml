@@ -64,7 +64,7 @@ sources:
   parameters: 4rtur1t0/ARTE:robots/MITSUBISHI/rv-3sb/parameters.m (commit a8df0b12); OPW parameters derived from the ARTE
     standard DH set (theta = [q1, q2 - pi/2, q3, q4, q5, q6]) as a1 = a_1, a2 = -a_3, b = 0, c1 = d_1, c2 = a_2, c3 = d_4,
     c4 = d_6, offsets [0, 0, -90, 0, 0, 180] deg, signs +1; the OPW FK equals that DH chain (frame 6 = tool0) to 1e-12 m (tools/import_robots.py
-    checks it, tests/test_robots.py repeats it). The ARTE numbers themselves are unverified.
+    checks it, tests/robots/test_robots.py repeats it). The ARTE numbers themselves are unverified.
   home: forearm horizontal, flange down (a common MELFA safe position)
   controller_base: MELFA base coordinate system origin at the J1 axis rotation centre on the bottom of the robot (Mitsubishi
     CR750/CR760-D instruction manual, MELFA-BASIC V 4.5.1 'About the robot's coordinate system')
