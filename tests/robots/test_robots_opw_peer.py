@@ -20,7 +20,7 @@ NO_LIMITS = np.tile([-np.inf, np.inf], (6, 1))
 
 @pytest.fixture(scope="module")
 def cases():
-    data = yaml.safe_load(OPW_CASES.read_text())["cases"]
+    data = yaml.load(OPW_CASES.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))["cases"]  # libyaml: 5x faster
     assert len(data) == 2048
     return data
 
