@@ -93,6 +93,7 @@ def test_nist_part_cell(lang, tmp_path):
     assert s["readback"]["ok"]
 
 
+@pytest.mark.xdist_group("demo_job")  # with test_second_run_is_byte_identical: one CLI demo run
 def test_cli_demo_and_json(cli_demo):
     code, printed, out = cli_demo
     assert code == 0
