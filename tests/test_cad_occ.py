@@ -53,7 +53,8 @@ def test_ids_are_stable_across_loads(ctc01):
 
 def test_units_are_metres(ctc01):
     assert ctc01.units == "mm"
-    assert np.allclose(ctc01.bbox, [[-0.59, -0.325, -0.1], [0.58, 0.325, 0.05]], atol=1e-6)
+    # the 800 x 450 x 150 mm plate; the annotation wires around it (to x = -0.59 m) are not in the box
+    assert np.allclose(ctc01.bbox, [[-0.4, -0.225, -0.1], [0.4, 0.225, 0.05]], atol=1e-6)
     # the file's lines lie on a millimetre grid: a length of 25.566 mm becomes 0.025566 m
     assert max(e.length for e in ctc01.edges) < 1.2
 

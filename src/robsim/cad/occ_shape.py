@@ -371,11 +371,20 @@ def _edge(k: int, e: Any, faces: list[int], part: int, seam: bool) -> Edge:
 
 
 def shape_bbox(shape: Any) -> FloatArray:
+    """(2, 3) float, metres: the tight box of the shape's faces, free wires (annotation lines, construction
+    curves) left out; of its edges when it has no face."""
     from OCP.Bnd import Bnd_Box
     from OCP.BRepBndLib import BRepBndLib
+    from OCP.TopAbs import TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
 
     box = Bnd_Box()
-    BRepBndLib.AddOptimal_s(shape, box, False, False)
+    ex = TopExp_Explorer(shape, TopAbs_FACE)
+    while ex.More():
+        BRepBndLib.AddOptimal_s(ex.Current(), box, False, False)
+        ex.Next()
+    if box.IsVoid():
+        BRepBndLib.AddOptimal_s(shape, box, False, False)
     return np.array([_xyz(box.CornerMin()), _xyz(box.CornerMax())])
 
 

@@ -236,8 +236,9 @@ class Workpiece:
 
     @property
     def bbox(self) -> FloatArray:
-        """(2, 3) float: min and max corner, metres (frame K): the kernel's tight box for CAD solids,
-        the vertices for meshes, the edges (B-splines by their control polygons) for drawings."""
+        """(2, 3) float: min and max corner, metres (frame K): the kernel's tight box of the faces for CAD
+        solids (free wires such as annotation lines left out), the vertices for meshes, the edges
+        (B-splines by their control polygons) for drawings."""
         if not hasattr(self, "_bbox"):
             if self._bounds is not None:
                 self._bbox = self._bounds()
