@@ -132,3 +132,48 @@ def test_from_selection_gives_one_path_per_piece(wp):
     assert sum(tp.length for tp in tps) == pytest.approx(expected, rel=1e-9)
     assert all(tp.meta["messages"][0].startswith("kind ellipse: 10 edges") for tp in tps)
     assert rp.from_selection(wp, [5, 6], step=0.01)[0].meta["edges"] in ([5], [6], [5, 6], [6, 5])
+
+
+def _end_tangents(e):
+    from robsim.path import curves
+
+    t = curves.tangents(e, [e.u0, e.u1])
+    return {"start": (e.start, t[0]), "end": (e.end, t[1])}
+
+
+def test_chain_follows_tangent_edges_and_stops_at_corners(wp):
+    """Edge 75 of CTC-01 continues without a corner through 13 edges; each joint is within 5 deg, each
+    end of the chain meets its neighbours at a corner (or at none)."""
+    from robsim.path.select import select
+
+    sel = select(wp, {"chain": 75})
+    assert len(sel) == 13 and sel[-1] == 75 and "chain from edge 75" in sel.message
+    edges = [wp.edges[i] for i in sel]
+    for a, b in zip(edges, edges[1:], strict=False):  # consecutive edges share an end, tangent there
+        best = min(((np.linalg.norm(pa - pb), abs(float(ta @ tb)))
+                    for pa, ta in _end_tangents(a).values() for pb, tb in _end_tangents(b).values()),
+                   key=lambda x: x[0])
+        assert best[0] < 1e-6 and best[1] > np.cos(np.radians(5))
+    chain_ends = [p for e in edges for p, _ in _end_tangents(e).values()]
+    for e in wp.edges:  # every other part edge touching the chain makes a corner with it
+        if e.id in sel or e.seam or not e.faces:
+            continue
+        for p, t in _end_tangents(e).values():
+            for q in chain_ends:
+                if np.linalg.norm(p - q) < 1e-6:
+                    near = [tt for ee in edges for pp, tt in _end_tangents(ee).values() if np.linalg.norm(pp - p) < 1e-6]
+                    assert all(abs(float(t @ tt)) < np.cos(np.radians(5)) for tt in near)
+    tight = select(wp, {"chain": {"edge": 75, "angle_deg": 0.0}})
+    assert 75 in tight and len(tight) <= 13
+
+
+def test_chain_is_the_same_from_any_of_its_edges_and_refuses_bad_specs(wp):
+    from robsim.path.select import select
+
+    assert set(select(wp, {"chain": 80})) == set(select(wp, {"chain": 75}))
+    with pytest.raises(InputError, match="chain angle"):
+        select(wp, {"chain": {"edge": 75, "angle_deg": 95}})
+    with pytest.raises(InputError, match="selection 'chain' needs"):
+        select(wp, {"chain": {"edges": 3}})
+    with pytest.raises(InputError, match="unknown edge id"):
+        select(wp, {"chain": 10**6})

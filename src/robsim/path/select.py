@@ -9,6 +9,9 @@ Declarative specs (a dict with one key, or a list of such dicts whose results ar
     {"kind": "bspline"}  /  {"kind": ["arc", "circle"]}
     {"nearest": [x, y, z]}                        the edge nearest to a point
     {"shared": [3, 7]}                            the edges shared by faces 3 and 7
+    {"chain": 12}  /  {"chain": {"edge": 12, "angle_deg": 5}}
+                                                  edge 12 and the edges that continue it without a
+                                                  corner (tangents within angle_deg, default 5)
     {"plane": {"point": [x, y, z], "normal": [nx, ny, nz], "tol": 1e-6}}
                                                   edges lying in a plane (within tol)
 
@@ -40,10 +43,11 @@ __all__ = [
     "nearest",
     "shared",
     "on_plane",
+    "tangent_chain",
     "SPEC_KEYS",
 ]
 
-SPEC_KEYS = ("edges", "face", "face_loop", "kind", "nearest", "shared", "plane")
+SPEC_KEYS = ("edges", "face", "face_loop", "kind", "nearest", "shared", "plane", "chain")
 _UNITS = {"m": 1.0, "mm": 1e-3}
 
 
@@ -176,6 +180,56 @@ def on_plane(wp: Workpiece, point: ArrayLike, normal: ArrayLike, tol: float = 1e
     return _done(ids, f"on the plane through ({p[0]:.6g}, {p[1]:.6g}, {p[2]:.6g}) m", wp)
 
 
+def tangent_chain(wp: Workpiece, edge: int, angle: float = np.radians(5.0), tol: float = 1e-6) -> Selection:
+    """An edge and every edge that continues it without a corner, in travel order.
+
+    From each end of the chain the walk goes on to the one edge that starts there (within ``tol``
+    metres) with a tangent within ``angle`` radians of the chain's; it stops at a corner, at a fork
+    (two such edges) and where the chain closes. Seam edges are never followed; wires (edges on no face)
+    only from a wire, and part edges only from a part edge.
+    """
+    start = wp.edge(edge)
+    if not (np.isfinite(angle) and 0 <= angle < np.pi / 2):
+        raise InputError(f"chain angle {np.degrees(angle)!r} deg must be between 0 and 90")
+    free = not start.faces
+    pool = [e for e in wp.edges if not e.seam and (not e.faces) == free and e.id != start.id]
+    ends = np.array([[e.start, e.end] for e in pool]).reshape(-1, 2, 3)
+    tangents: dict[int, np.ndarray] = {}  # only the edges met at the chain's ends are evaluated
+
+    def t_end(k: int, at_start: bool) -> np.ndarray:
+        if k not in tangents:
+            tangents[k] = curves.tangents(pool[k], [pool[k].u0, pool[k].u1])
+        return tangents[k][0 if at_start else 1]
+
+    used = {start.id}
+    cos_max = np.cos(angle)
+
+    def walk(p: np.ndarray, t: np.ndarray) -> list[int]:
+        """Edge ids leaving point p along direction t, until a corner, a fork or a used edge."""
+        out: list[int] = []
+        while True:
+            hits = []
+            for k in np.flatnonzero(np.linalg.norm(ends - p, axis=2).min(axis=1) <= tol):
+                e = pool[int(k)]
+                at_start = np.linalg.norm(ends[k, 0] - p) <= tol
+                te = t_end(int(k), True) if at_start else -t_end(int(k), False)
+                if e.id not in used and float(te @ t) >= cos_max:
+                    hits.append((e, at_start))
+            if len(hits) != 1:
+                return out
+            e, at_start = hits[0]
+            used.add(e.id)
+            out.append(e.id)
+            k = pool.index(e)
+            p, t = (ends[k, 1], t_end(k, False)) if at_start else (ends[k, 0], -t_end(k, True))
+
+    t0, t1 = curves.tangents(start, [start.u0, start.u1])
+    ahead = walk(start.end, t1)
+    behind = walk(start.start, -t0) if not start.closed else []
+    ids = behind[::-1] + [start.id] + ahead
+    return _done(ids, f"chain from edge {start.id}", wp)
+
+
 def select(wp: Workpiece, spec: Mapping[str, Any] | Sequence[Mapping[str, Any]]) -> Selection:
     """Edge ids from a declarative spec (see the module docstring for the keys)."""
     if isinstance(spec, (list, tuple)):
@@ -219,6 +273,17 @@ def select(wp: Workpiece, spec: Mapping[str, Any] | Sequence[Mapping[str, Any]])
         return by_kind(wp, val)
     if key == "nearest":
         return nearest(wp, _vec3(val, "nearest point", scale))
+    if key == "chain":
+        if isinstance(val, Mapping):
+            extra = set(val) - {"edge", "angle_deg"}
+            if extra or "edge" not in val:
+                raise InputError(f"selection 'chain' needs {{'edge': id, 'angle_deg': 5}}, not {val!r}")
+            try:
+                angle = float(val.get("angle_deg", 5.0))
+            except (TypeError, ValueError):
+                raise InputError(f"chain angle_deg {val.get('angle_deg')!r} must be a number") from None
+            return tangent_chain(wp, val["edge"], np.radians(angle))
+        return tangent_chain(wp, val)
     if key == "shared":
         if not isinstance(val, (list, tuple)) or len(val) != 2:
             raise InputError(f"selection 'shared' needs two face ids, not {val!r}")
