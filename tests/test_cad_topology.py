@@ -185,3 +185,16 @@ def test_cad_pick_cli_prints_mm_and_refuses_bad_input(capsys) -> None:
     assert cli.main(["cad", "pick", part, "--at", "-5", "75", "60"]) == 0
     out = capsys.readouterr().out
     assert out.startswith("face ") and " mm from the point" in out
+
+
+def test_a_drawing_picks_its_edges(tmp_path) -> None:
+    import ezdxf
+
+    doc = ezdxf.new(units=4)  # mm
+    doc.modelspace().add_line((0, 0), (100, 0))
+    doc.modelspace().add_circle((50, 40), 10)
+    doc.saveas(tmp_path / "plate.dxf")
+    wp = robsim.cad.load(tmp_path / "plate.dxf")
+    res = topology.pick(wp, [0.05, 0.065, 0.0])
+    assert res["face"] is None and res["edge"]["kind"] == "circle" and abs(res["edge"]["distance"] - 0.015) < 1e-9
+    assert all(e["free"] for e in topology.describe(wp)["edges"])

@@ -72,7 +72,8 @@ def pick(wp: Workpiece, at: FloatArray, direction: FloatArray | None = None, *,
         ``at`` (None when it hits nothing) and the edge is the one nearest that hit point.
     free : bool
         Include free edges (wires). Off by default: a click near a part should not pick an
-        annotation line floating in front of it.
+        annotation line floating in front of it. A workpiece without faces (a drawing) always
+        picks its edges.
 
     Returns
     -------
@@ -104,6 +105,7 @@ def pick(wp: Workpiece, at: FloatArray, direction: FloatArray | None = None, *,
         if best_face is not None:
             f, dist, q = best_face
             out["face"] = {"id": f.id, "kind": f.kind, "distance": dist, "point": q}
+    free = free or not wp.faces  # a drawing (DXF) is all wires: they are the part
     keep = [i for i, e in enumerate(wp.edges) if free or e.faces]
     best_edge = _nearest([wp.edges[i] for i in keep], target, _edge_distance, {}, _boxes(wp, "edges")[keep])
     if best_edge is not None:

@@ -53,8 +53,9 @@ def info_cmd(
         faces.add_row(str(f["id"]), f["kind"], f"{f['area_mm2']:.3f}", _xyz(f["centroid"]),
                       " ".join(f"{x:.4f}" for x in f["normal"]), loops)
     free = sum(e["free"] for e in data["edges"])
-    edges = Table("edge", "kind", "length mm", "start mm", "end mm", "faces", "free", box=None,
-                  title=f"{len(wp.edges)} edges, {free} free (bound no face: annotation or construction wires)",
+    title = (f"{len(wp.edges)} edges (a drawing: no faces)" if not wp.faces else
+             f"{len(wp.edges)} edges, {free} free (bound no face: annotation or construction wires)")
+    edges = Table("edge", "kind", "length mm", "start mm", "end mm", "faces", "free", box=None, title=title,
                   title_justify="left")
     for e in data["edges"]:
         edges.add_row(str(e["id"]), e["kind"], f"{e['length_mm']:.3f}", _xyz(e["start"]), _xyz(e["end"]),
