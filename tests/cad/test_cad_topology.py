@@ -9,11 +9,12 @@ import numpy as np
 import pytest
 
 import robsim.cad
+from _paths import DATA
 from robsim import cli
 from robsim.cad import topology
 from robsim.cad.mesh import from_arrays
 
-NIST = Path(__file__).resolve().parent / "data" / "nist"  # see tests/data/nist/SOURCES.txt
+NIST = DATA / "nist"  # see tests/data/nist/SOURCES.txt
 PARTS = sorted(p.name for p in NIST.glob("*.stp"))
 
 

@@ -208,19 +208,17 @@ def tangent_chain(wp: Workpiece, edge: int, angle: float = np.radians(5.0), tol:
         """Edge ids leaving point p along direction t, until a corner, a fork or a used edge."""
         out: list[int] = []
         while True:
-            hits = []
-            for k in np.flatnonzero(np.linalg.norm(ends - p, axis=2).min(axis=1) <= tol):
-                e = pool[int(k)]
-                at_start = np.linalg.norm(ends[k, 0] - p) <= tol
-                te = t_end(int(k), True) if at_start else -t_end(int(k), False)
-                if e.id not in used and float(te @ t) >= cos_max:
-                    hits.append((e, at_start))
+            hits: list[tuple[int, bool]] = []
+            for k in map(int, np.flatnonzero(np.linalg.norm(ends - p, axis=2).min(axis=1) <= tol)):
+                at_start = bool(np.linalg.norm(ends[k, 0] - p) <= tol)
+                te = t_end(k, True) if at_start else -t_end(k, False)
+                if pool[k].id not in used and float(te @ t) >= cos_max:
+                    hits.append((k, at_start))
             if len(hits) != 1:
                 return out
-            e, at_start = hits[0]
-            used.add(e.id)
-            out.append(e.id)
-            k = pool.index(e)
+            k, at_start = hits[0]
+            used.add(pool[k].id)
+            out.append(pool[k].id)
             p, t = (ends[k, 1], t_end(k, False)) if at_start else (ends[k, 0], -t_end(k, True))
 
     t0, t1 = curves.tangents(start, [start.u0, start.u1])
