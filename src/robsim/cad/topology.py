@@ -18,12 +18,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from robsim.cad.workpiece import Edge, Face, Workpiece
+from robsim.cad.workpiece import Edge, Face, Workpiece, conic_points
 from robsim.errors import InputError
 
 FloatArray = NDArray[np.float64]
 
-__all__ = ["describe", "pick", "pick_args", "as_mm", "edge_polyline"]
+__all__ = ["describe", "pick", "pick_args", "as_mm", "edge_polyline", "ray_triangles"]
 
 
 def describe(wp: Workpiece) -> dict[str, list[dict[str, Any]]]:
@@ -154,23 +154,48 @@ def as_mm(data: Any) -> Any:
 
 def edge_polyline(e: Edge, n: int = 257) -> FloatArray:
     """(M, 3) float, metres: points along an edge, its own polyline where it has one."""
-    g = e.geom
-    if g["type"] == "polyline":
-        return np.asarray(g["points"], dtype=float)
+    if e.geom["type"] == "polyline":
+        return np.asarray(e.geom["points"], dtype=float)
     if e.handle is not None:
         from OCP.BRepAdaptor import BRepAdaptor_Curve
 
         ad = BRepAdaptor_Curve(e.handle)
-        u = np.linspace(e.u0, e.u1, n)
-        return np.array([_xyz(ad.Value(float(x))) for x in u])
-    u = np.linspace(e.u0, e.u1, n)
-    if g["type"] == "line":
-        return g["p"] + np.outer(u, g["d"])
-    if g["type"] == "circle":
-        return g["c"] + g["r"] * (np.outer(np.cos(u), g["x"]) + np.outer(np.sin(u), g["y"]))
-    if g["type"] == "ellipse":
-        return g["c"] + g["a"] * np.outer(np.cos(u), g["x"]) + g["b"] * np.outer(np.sin(u), g["y"])
-    return np.stack([e.start, e.end])
+        return np.array([_xyz(ad.Value(float(x))) for x in np.linspace(e.u0, e.u1, n)])
+    pts = conic_points(e, n)
+    return pts if pts is not None else np.stack([e.start, e.end])
+
+
+def ray_triangles(V: FloatArray, T: NDArray[np.int64], origin: FloatArray,
+                  direction: FloatArray) -> tuple[int, float] | None:
+    """The first triangle a ray crosses in front of its origin (Möller–Trumbore, all triangles at once).
+
+    Parameters
+    ----------
+    V : (V, 3) float, vertices; T : (T, 3) int, triangles
+    origin : (3,) float; direction : (3,) float, unit length
+
+    Returns
+    -------
+    (triangle index, distance along the ray in V's units), or None when the ray misses every triangle
+    """
+    if len(T) == 0:
+        return None
+    a, b, c = V[T[:, 0]], V[T[:, 1]], V[T[:, 2]]
+    e1, e2 = b - a, c - a
+    h = np.cross(direction, e2)
+    det = np.einsum("ij,ij->i", e1, h)
+    ok = np.abs(det) > 1e-18
+    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+    s = origin - a
+    u = inv * np.einsum("ij,ij->i", s, h)
+    q = np.cross(s, e1)
+    v = inv * (q @ direction)
+    t = inv * np.einsum("ij,ij->i", e2, q)
+    hit = ok & (u >= -1e-9) & (v >= -1e-9) & (u + v <= 1 + 1e-9) & (t > 1e-12)
+    if not hit.any():
+        return None
+    k = int(np.flatnonzero(hit)[np.argmin(t[hit])])
+    return k, float(t[k])
 
 
 # -- faces ------------------------------------------------------------------------------------------
@@ -236,27 +261,12 @@ def _face_distance(wp_face: Face, p: FloatArray, tris: dict[int, FloatArray]) ->
 
 
 def _ray_hit(wp: Workpiece, p: FloatArray, d: FloatArray) -> tuple[int, float] | None:
-    """The face id and distance of the first triangle the ray p + t d (t > 0) crosses (Möller–Trumbore)."""
+    """The face id and distance of the first face triangle the ray p + t d (t > 0) crosses."""
     V, T = wp.mesh()
-    if len(T) == 0:
-        return None
     fid = wp.mesh_face_ids()
-    a, b, c = V[T[:, 0]], V[T[:, 1]], V[T[:, 2]]
-    e1, e2 = b - a, c - a
-    h = np.cross(d, e2)
-    det = np.einsum("ij,ij->i", e1, h)
-    ok = np.abs(det) > 1e-18
-    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
-    s = p - a
-    u = inv * np.einsum("ij,ij->i", s, h)
-    q = np.cross(s, e1)
-    v = inv * (q @ d)
-    t = inv * np.einsum("ij,ij->i", e2, q)
-    hit = ok & (u >= -1e-9) & (v >= -1e-9) & (u + v <= 1 + 1e-9) & (t > 1e-12) & (fid >= 0)
-    if not hit.any():
-        return None
-    k = int(np.flatnonzero(hit)[np.argmin(t[hit])])
-    return int(fid[k]), float(t[k])
+    keep = fid >= 0
+    hit = ray_triangles(V, T[keep], p, d)
+    return None if hit is None else (int(fid[keep][hit[0]]), hit[1])
 
 
 # -- edges ------------------------------------------------------------------------------------------

@@ -308,11 +308,20 @@ def _edge_extent_points(e: Edge) -> FloatArray:
         return g["points"]
     if g["type"] == "bspline":
         return g["poles"]  # the convex hull property bounds the curve; tight enough for a box
-    u = np.linspace(e.u0, e.u1, 65)
+    pts = conic_points(e, 65)
+    return pts if pts is not None else np.stack([e.start, e.end])
+
+
+def conic_points(e: Edge, n: int) -> FloatArray | None:
+    """(n, 3) float, metres: n points evenly spaced in parameter along a line, circle or ellipse edge
+    (its exact ``geom``); None for any other curve type."""
+    g = e.geom
+    u = np.linspace(e.u0, e.u1, n)
     if g["type"] == "line":
-        return g["p"] + np.outer(u, g["d"])
+        return np.asarray(g["p"] + np.outer(u, g["d"]), dtype=np.float64)
     if g["type"] == "circle":
-        return g["c"] + g["r"] * (np.outer(np.cos(u), g["x"]) + np.outer(np.sin(u), g["y"]))
+        return np.asarray(g["c"] + g["r"] * (np.outer(np.cos(u), g["x"]) + np.outer(np.sin(u), g["y"])), dtype=np.float64)
     if g["type"] == "ellipse":
-        return g["c"] + g["a"] * np.outer(np.cos(u), g["x"]) + g["b"] * np.outer(np.sin(u), g["y"])
-    return np.stack([e.start, e.end])
+        return np.asarray(g["c"] + g["a"] * np.outer(np.cos(u), g["x"]) + g["b"] * np.outer(np.sin(u), g["y"]),
+                          dtype=np.float64)
+    return None

@@ -34,6 +34,7 @@ from typing import Any, cast
 
 import numpy as np
 
+from robsim.cad.topology import ray_triangles
 from robsim.errors import InputError
 from robsim.spatial import FloatArray, quat_from_matrix
 from robsim.viewer.robot import decimate as _decimate
@@ -134,25 +135,12 @@ def pick_edge(edges: list[Edge], point: np.ndarray, *, tol: float = 0.01) -> tup
 
 
 def _ray_hit(V: FloatArray, F: np.ndarray, origin: np.ndarray, direction: np.ndarray) -> np.ndarray | None:
-    """First intersection (3,) of a ray with a triangle mesh (Moller-Trumbore, all faces at once)."""
+    """First intersection (3,) of a ray with a triangle mesh, or None."""
     d = np.asarray(direction, dtype=np.float64)
     d = d / np.linalg.norm(d)
     o = np.asarray(origin, dtype=np.float64)
-    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
-    e1, e2 = b - a, c - a
-    pv = np.cross(d, e2)
-    det = np.einsum("ij,ij->i", e1, pv)
-    ok = np.abs(det) > 1e-14
-    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
-    tv = o - a
-    u = np.einsum("ij,ij->i", tv, pv) * inv
-    qv = np.cross(tv, e1)
-    v = (qv @ d) * inv
-    t = np.einsum("ij,ij->i", e2, qv) * inv
-    hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0)
-    if not np.any(hit):
-        return None
-    return o + float(np.min(t[hit])) * d
+    hit = ray_triangles(np.asarray(V, dtype=np.float64), np.asarray(F, dtype=np.int64), o, d)
+    return None if hit is None else o + hit[1] * d
 
 
 def _sticks(seg: np.ndarray, radius: float, *, needle: bool = False) -> tuple[np.ndarray, np.ndarray]:
