@@ -1,0 +1,117 @@
+"""The studio's planning: one path planned alone, its points for the page, one point's facts, the whole job.
+
+A path is planned as ``robsim run`` plans it (:func:`robsim.motion.moves.plan_sequence`: approach,
+process and retract as one path, the cell's margins, the collision world), but alone and from the
+robot's home. :func:`run_job` runs the job body of :func:`robsim.pipeline.run` on the session's cell
+in a scratch folder, so a program comes only from a plan that is safe.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from robsim.errors import InputError
+
+__all__ = ["plan_path_alone", "plan_view", "point_view", "run_job"]
+
+
+def plan_path_alone(cell: Any, index: int, tool_paths: list[Any], world: Any) -> Any:
+    """``SequencePlan`` of ``paths[index]`` alone (untimed), from the robot's home; ``tool_paths`` are
+    that path's ToolPaths (``cell.tool_paths(index)``)."""
+    from robsim import pipeline
+    from robsim.motion import moves
+
+    one = dataclasses.replace(cell, spec=cell.spec.model_copy(update={"paths": [cell.spec.paths[index]]}))
+    pps = moves.process_paths_from_cell(one, [tool_paths])
+    return moves.plan_sequence(cell.robot, pps, X_FT=cell.X_FT, home=cell.home, settings=pipeline.plan_settings(cell),
+                               time=False, free=pipeline._Free(world))
+
+
+def _flat(A: np.ndarray, digits: int = 6) -> list[float]:
+    return [round(float(x), digits) for x in np.asarray(A).ravel()]
+
+
+def plan_view(cell: Any, index: int, seq: Any) -> dict[str, Any]:
+    """A path's plan for the page (metres, world frame W).
+
+    Returns ``{"index", "name", "worst", "counts" {status: n}, "n", "P" (3N flat TCP positions),
+    "Z", "X" (3N flat tool z and x axes), "status" (N,), "problems" (sentences)}``; N counts every
+    planned point (approach, process and retract of each piece of the path).
+    """
+    from robsim.motion.solve import STATUSES
+
+    X_WC = cell.X_WC
+    X_WT = np.concatenate([X_WC @ p.X_BT for p in seq.plans]) if seq.plans else np.zeros((0, 4, 4))
+    status = [str(s) for p in seq.plans for s in p.status]
+    counts = {s: status.count(s) for s in STATUSES if s in status}
+    return {"index": index, "name": cell.spec.paths[index].name, "worst": seq.worst, "counts": counts,
+            "n": len(status), "P": _flat(X_WT[:, :3, 3]), "Z": _flat(X_WT[:, :3, 2], 5), "X": _flat(X_WT[:, :3, 0], 5),
+            "status": status, "problems": seq.problems()}
+
+
+def point_view(cell: Any, seq: Any, k: int) -> dict[str, Any]:
+    """Point ``k`` (over the whole path, as in :func:`plan_view`): ``status``, ``reason``, ``joints``
+    (deg, mm for prismatic joints; None where none), ``config`` (flags), ``brand_config``, ``xyz_W`` (mm),
+    ``wrist_deg`` (|J5| from the wrist singularity), ``limit_deg`` and ``limit_joint`` (the joint closest
+    to its limit, 1-based), the ``margins`` (deg) the statuses use."""
+    sizes = [len(p.status) for p in seq.plans]
+    if isinstance(k, bool) or not isinstance(k, int) or not 0 <= k < sum(sizes):
+        raise InputError(f"point {k!r} is not a point of this path (it has {sum(sizes)}).")
+    for plan in seq.plans:
+        if k < len(plan.status):
+            break
+        k -= len(plan.status)
+    robot = cell.robot
+    revolute = np.asarray(getattr(robot.kin, "is_revolute", np.ones(robot.dof, dtype=bool)), dtype=bool)
+    q = plan.q[k]
+    joints = None if not np.all(np.isfinite(q)) else _flat(np.where(revolute, np.degrees(q), q * 1000.0), 4)
+    X_WT = cell.X_WC @ plan.X_BT[k]
+
+    def deg(a: Any) -> float | None:
+        return None if a is None or not math.isfinite(float(a)) else round(math.degrees(float(a)), 4)
+
+    wrist = plan.wrist_angle[k] if len(plan.wrist_angle) else None
+    limit = plan.limit_margin[k] if len(plan.limit_margin) else None
+    lj = int(plan.limit_joint[k]) if len(plan.limit_joint) else -1
+    return {"status": str(plan.status[k]), "reason": plan.reason[k], "joints": joints,
+            "config": {n: int(v[k]) for n, v in plan.config.items()}, "brand_config": _plain(plan.brand_config(k)),
+            "xyz_W": _flat(X_WT[:3, 3] * 1000.0, 4), "wrist_deg": deg(wrist), "limit_deg": deg(limit),
+            "limit_joint": lj + 1 if lj >= 0 else None,
+            "margins": {n: deg(v) for n, v in plan.margins.items()}}
+
+
+def _plain(v: Any) -> Any:
+    """JSON-ready: numpy scalars and arrays as Python numbers and lists."""
+    if isinstance(v, dict):
+        return {str(k): _plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return [_plain(x) for x in v]
+    if isinstance(v, np.generic):
+        return v.item()
+    return v
+
+
+def run_job(cell_file: Path, cell: Any, lang: str | None) -> dict[str, Any]:
+    """The whole job of ``cell`` (the studio's edited text, not the file on disk) as ``robsim run`` runs it.
+
+    Returns ``{"language", "status", "exit_code", "files" {name: text}, "problems", "suggestions"}``:
+    ``files`` is empty when the plan is not safe (``robsim run`` writes no program then either).
+    """
+    from robsim import pipeline
+    from robsim._output import OutputFolder
+
+    with tempfile.TemporaryDirectory(prefix="robsim-studio-") as tmp:
+        folder = OutputFolder(Path(tmp), [cell_file])
+        folder.prepare()
+        res = pipeline._job(cell_file, cell, folder, brand=lang, force=False, report=False, stage=lambda _m: None)
+    summary = res.summary
+    return {"language": res.language, "status": summary["status"], "exit_code": res.exit_code,
+            "files": dict(res.program_text), "problems": res.plan.problems(),
+            "suggestions": _plain([s for p in summary.get("paths", []) for s in p.get("suggestions", [])]
+                                  + list(summary.get("suggestions", [])))}
