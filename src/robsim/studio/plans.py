@@ -41,10 +41,11 @@ def plan_view(cell: Any, index: int, seq: Any) -> dict[str, Any]:
     """A path's plan for the page (metres, world frame W).
 
     Returns ``{"index", "name", "worst", "counts" {status: n}, "n", "P" (3N flat TCP positions),
-    "Z", "X" (3N flat tool z and x axes), "status" (N,), "problems" (sentences)}``; N counts every
+    "Z", "X" (3N flat tool z and x axes), "status" (N,), "problems" (sentences), "colors" {status: rgb}}``; N counts every
     planned point (approach, process and retract of each piece of the path).
     """
     from robsim.motion.solve import STATUSES
+    from robsim.viewer.scene import status_rgb
 
     X_WC = cell.X_WC
     X_WT = np.concatenate([X_WC @ p.X_BT for p in seq.plans]) if seq.plans else np.zeros((0, 4, 4))
@@ -52,7 +53,8 @@ def plan_view(cell: Any, index: int, seq: Any) -> dict[str, Any]:
     counts = {s: status.count(s) for s in STATUSES if s in status}
     return {"index": index, "name": cell.spec.paths[index].name, "worst": seq.worst, "counts": counts,
             "n": len(status), "P": _flat(X_WT[:, :3, 3]), "Z": _flat(X_WT[:, :3, 2], 5), "X": _flat(X_WT[:, :3, 0], 5),
-            "status": status, "problems": seq.problems()}
+            "status": status, "problems": seq.problems(),
+            "colors": {s: list(status_rgb(s)) for s in dict.fromkeys(status)}}
 
 
 def point_view(cell: Any, seq: Any, k: int) -> dict[str, Any]:

@@ -1,0 +1,80 @@
+"""The studio page: one HTML document with the shared WebGL core (``viewer/gl.js``), ``studio.js`` and
+``studio.css`` inlined. It holds no user data: the script asks the server's API for everything and
+writes every user string with ``textContent``."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+__all__ = ["render_page"]
+
+_HERE = Path(__file__).resolve().parent
+_VIEWER = _HERE.parent / "viewer"
+
+
+def _read(path: Path) -> str:
+    return path.read_text(encoding="utf-8").replace("</script", "<\\/script").replace("</style", "<\\/style")
+
+
+@lru_cache(maxsize=1)
+def render_page() -> str:
+    """The page's HTML text (the same bytes every time)."""
+    return (_TEMPLATE.replace("@@css@@", _read(_HERE / "studio.css"))
+            .replace("@@js@@", _read(_VIEWER / "gl.js") + "\n" + _read(_HERE / "studio.js")))
+
+
+_TEMPLATE = """<!doctype html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<meta name="generator" content="RobSim">
+<title>RobSim Studio</title>
+<link rel="icon" href="data:,">
+<style>
+@@css@@
+</style>
+</head>
+<body>
+<header><h1>RobSim Studio</h1><span id="file"></span><span id="dirty"></span>
+  <button id="undo" type="button">Undo</button><button id="redo" type="button">Redo</button>
+  <button id="diff" type="button">Show diff</button><button id="save" type="button" disabled>Save</button>
+</header>
+<div id="error" role="alert" hidden></div>
+<main>
+<section id="stage">
+  <canvas id="gl" aria-label="the part: hover to highlight, click to select"></canvas>
+  <div id="modes" role="radiogroup" aria-label="selection mode">
+    <label><input type="radio" name="mode" value="edge" checked> edge</label>
+    <label><input type="radio" name="mode" value="chain"> chain</label>
+    <label><input type="radio" name="mode" value="face"> face</label>
+    <label><input type="radio" name="mode" value="face_loop"> face loop</label>
+    <label><input type="radio" name="mode" value="shared"> shared edge</label>
+    <label><input type="checkbox" id="show-free"> free wires</label>
+  </div>
+  <div id="hint">hover: highlight &middot; click: select &middot; drag: orbit &middot; right-drag: pan &middot; wheel: zoom</div>
+</section>
+<aside id="panel">
+  <h2>Under the cursor</h2><div id="hover" class="facts"></div>
+  <h2>Selection</h2><div id="selection" class="facts"></div>
+  <div class="row"><input id="path-name" placeholder="path name" aria-label="path name">
+    <button id="add-path" type="button" disabled>Add path</button></div>
+  <h2>Paths</h2><select id="path-select" aria-label="path"></select>
+  <div id="params"></div><div id="plan" class="facts"></div><div id="point" class="facts"></div>
+  <h2>Place</h2>
+  <div class="row"><select id="move-what" aria-label="what to move"></select></div>
+  <div class="row" id="move-fields"></div>
+  <div class="row"><button id="move" type="button">Apply</button></div>
+  <h2>Program</h2>
+  <div class="row"><select id="lang" aria-label="controller language"></select>
+    <button id="program" type="button">Generate</button></div>
+</aside>
+</main>
+<section id="text"><pre id="out"></pre></section>
+<script>
+@@js@@
+</script>
+</body>
+</html>
+"""

@@ -1,0 +1,473 @@
+// RobSim Studio: point at the part, make paths, shape them, see them re-planned, save the cell.
+// Rendering is RobSimGL (viewer/gl.js, shared with the report). Hover and pick read an ID buffer
+// (faces, edges and path points drawn in id colours offscreen), so a hover needs no server round trip;
+// facts, selections, plans and edits come from the studio's JSON API. User text goes in by textContent.
+"use strict";
+(function () {
+  const { el, M, program, Renderer, Camera } = RobSimGL;
+  const $ = (id) => document.getElementById(id);
+  const api = (window.studio = { ready: false, draws: 0, busy: 0, hover: null, selection: null, plans: {}, error: null,
+    lastSaved: null });
+  const HOVER_RGB = [1.0, 0.55, 0.0], SELECT_RGB = [0.1, 0.45, 1.0], EDGE_RGB = [0.12, 0.16, 0.45];
+  const FREE_RGB = [0.55, 0.35, 0.6], PICK_PX = 5;
+
+  async function call(method, path, body) {
+    api.busy++;
+    try {
+      const init = method === "GET" ? {} : { method, headers: { "Content-Type": "application/json" }, body: JSON.stringify(body || {}) };
+      const r = await fetch(path, init);
+      const data = await r.json();
+      if (!r.ok) throw new Error(data.error || r.statusText);
+      $("error").hidden = true;
+      return data;
+    } catch (e) {
+      $("error").textContent = String(e.message || e);
+      $("error").hidden = false;
+      throw e;
+    } finally { api.busy--; }
+  }
+  function b64(text, C) {
+    const bin = atob(text), u = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) u[i] = bin.charCodeAt(i);
+    return new C(u.buffer);
+  }
+  const fmt = (v) => (Array.isArray(v) ? v.map((x) => Number(x).toFixed(3)).join(", ") : String(v));
+  function facts(box, rows) {
+    box.replaceChildren();
+    for (const [k, v] of rows) {
+      const r = el("div", null, "row");
+      r.append(el("span", k, "k"), el("span", v, "v"));
+      box.append(r);
+    }
+  }
+
+  // -- the ID buffer and the highlight lines ---------------------------------------------------
+  const ID_VS = `#version 300 es
+in vec3 aPos; in vec3 aCol;
+uniform mat4 uViewProj; uniform float uPointSize; uniform float uLift; uniform vec2 uOffset;
+out vec3 vC;
+void main() {
+  vC = aCol; gl_Position = uViewProj * vec4(aPos, 1.0); gl_PointSize = uPointSize;
+  gl_Position.z -= uLift * gl_Position.w; gl_Position.xy += uOffset * gl_Position.w;
+}`;
+  const ID_FS = `#version 300 es
+precision highp float;
+in vec3 vC; out vec4 outColor;
+void main() { outColor = vec4(vC, 1.0); }`;
+  const code = (type, id) => [(id & 255) / 255, ((id >> 8) & 255) / 255, type / 255];
+
+  class Picker {
+    constructor(R) {
+      this.R = R; const gl = R.gl;
+      this.prog = program(gl, ID_VS, ID_FS);
+      this.fbo = gl.createFramebuffer(); this.color = gl.createRenderbuffer(); this.depth = gl.createRenderbuffer();
+      this.items = []; this.w = 0; this.h = 0; this.dirty = true;
+    }
+    vao(P, C) {
+      const gl = this.R.gl, vao = gl.createVertexArray(), buffers = {};
+      gl.bindVertexArray(vao);
+      for (const [name, data] of [["aPos", P], ["aCol", C]]) {
+        const b = gl.createBuffer(), loc = gl.getAttribLocation(this.prog.p, name);
+        gl.bindBuffer(gl.ARRAY_BUFFER, b);
+        gl.bufferData(gl.ARRAY_BUFFER, data, gl.DYNAMIC_DRAW);
+        gl.enableVertexAttribArray(loc);
+        gl.vertexAttribPointer(loc, 3, gl.FLOAT, false, 0, 0);
+        buffers[name] = b;
+      }
+      gl.bindVertexArray(null);
+      return { vao, buffers, count: P.length / 3 };
+    }
+    add(P, C, mode, size, lift) { const it = { ...this.vao(P, C), mode, size: size || 1, lift: lift || 0, visible: true }; this.items.push(it); return it; }
+    size() {
+      const gl = this.R.gl, c = this.R.canvas;
+      if (c.width === this.w && c.height === this.h) return;
+      this.w = c.width; this.h = c.height;
+      gl.bindRenderbuffer(gl.RENDERBUFFER, this.color);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, this.w, this.h);
+      gl.bindRenderbuffer(gl.RENDERBUFFER, this.depth);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, this.w, this.h);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, this.color);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, this.depth);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      this.dirty = true;
+    }
+    render() {
+      const gl = this.R.gl;
+      this.size();
+      if (!this.dirty || !this.R.VP) return;
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+      gl.viewport(0, 0, this.w, this.h);
+      gl.clearColor(0, 0, 0, 0);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      gl.useProgram(this.prog.p);
+      gl.uniformMatrix4fv(this.prog.u.uViewProj, false, this.R.VP);
+      gl.uniform2f(this.prog.u.uOffset, 0, 0);
+      for (const it of this.items) {
+        if (!it.visible) continue;
+        gl.uniform1f(this.prog.u.uPointSize, it.size);
+        gl.uniform1f(this.prog.u.uLift, it.lift);
+        gl.bindVertexArray(it.vao);
+        gl.drawArrays(it.mode, 0, it.count);
+      }
+      gl.bindVertexArray(null);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.clearColor(0.965, 0.97, 0.975, 1);
+      this.dirty = false;
+    }
+    // what lies under canvas pixel (x, y) (CSS px): the face at it, the nearest edge and path point within PICK_PX
+    at(x, y) {
+      this.render();
+      const gl = this.R.gl, dpr = this.R.canvas.width / this.R.canvas.clientWidth, r = Math.ceil(PICK_PX * dpr);
+      const px = Math.round(x * dpr), py = this.h - 1 - Math.round(y * dpr), n = 2 * r + 1;
+      const buf = new Uint8Array(n * n * 4);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+      gl.readPixels(px - r, py - r, n, n, gl.RGBA, gl.UNSIGNED_BYTE, buf);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      const out = { face: null, edge: null, point: null }, best = { edge: Infinity, point: Infinity };
+      for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+        const o = (j * n + i) * 4, type = buf[o + 2], id = buf[o] + 256 * buf[o + 1], d = Math.hypot(i - r, j - r);
+        if (!buf[o + 3] || type === 0) continue;
+        if (i === r && j === r && type === 1) out.face = id;
+        if (type === 2 && d < best.edge) { best.edge = d; out.edge = id; }
+        if (type >= 3 && d < best.point) { best.point = d; out.point = { path: type - 3, k: id }; }
+      }
+      return out;
+    }
+  }
+
+  // -- the page state --------------------------------------------------------------------------
+  let R, cam, picker, S = null, state = null, partMesh = null, edgeLines = null, freeLines = null;
+  let idEdges = null, idFree = null, overlay = null, diffSha = null, currentPath = null;
+  const pathItems = {}, cache = new Map();
+
+  function mode() { return document.querySelector('input[name="mode"]:checked').value; }
+
+  function edgeRuns(ids) {
+    const out = [];
+    for (const e of ids) {
+      const s = S.edge_start[e] * 3, n = S.edge_count[e] * 3;
+      for (let i = 0; i < n; i++) out.push(S.Ev[s + i]);
+    }
+    return new Float32Array(out);
+  }
+  function solid(n, rgb) { const C = new Float32Array(n * 3); for (let i = 0; i < n; i++) C.set(rgb, 3 * i); return C; }
+
+  function buildPart(data) {
+    S = data;
+    S.Vv = b64(S.V, Float32Array); S.Tv = b64(S.T, Int32Array); S.Ev = b64(S.E, Float32Array);
+    R.meshes = []; R.lines = []; picker.items = [];
+    partMesh = R.addMesh(S.Vv, S.Tv, [0.74, 0.76, 0.8], -1);
+    const part = S.edges.filter((e) => !e.free).map((e) => e.id), free = S.edges.filter((e) => e.free).map((e) => e.id);
+    const Pp = edgeRuns(part), Pf = edgeRuns(free);
+    edgeLines = R.addLines(Pp, solid(Pp.length / 3, EDGE_RGB), R.gl.LINES);
+    freeLines = R.addLines(Pf, solid(Pf.length / 3, FREE_RGB), R.gl.LINES);
+    // ID colours: faces by triangle run, edges by segment run
+    const T = S.Tv, V = S.Vv, P = new Float32Array(T.length * 3), C = new Float32Array(T.length * 3);
+    for (let f = 0; f < S.face_start.length; f++) {
+      const c = code(1, f);
+      for (let t = S.face_start[f]; t < S.face_start[f] + S.face_count[f]; t++)
+        for (let k = 0; k < 3; k++) { P.set(V.subarray(3 * T[3 * t + k], 3 * T[3 * t + k] + 3), 9 * t + 3 * k); C.set(c, 9 * t + 3 * k); }
+    }
+    picker.add(P, C, R.gl.TRIANGLES, 1, 0);
+    const idRuns = (ids) => {
+      const Pe = edgeRuns(ids), Ce = new Float32Array(Pe.length);
+      let o = 0;
+      for (const e of ids) { const c = code(2, e); for (let i = 0; i < S.edge_count[e]; i++, o += 3) Ce.set(c, o); }
+      return picker.add(Pe, Ce, R.gl.LINES, 1, 0.00005);
+    };
+    idEdges = idRuns(part); idFree = idRuns(free);
+    overlay = picker.vao(new Float32Array(6), new Float32Array(6));
+    overlay.rgb = HOVER_RGB; overlay.count = 0;
+    showFree();
+    for (const k of Object.keys(pathItems)) delete pathItems[k];
+  }
+  function showFree() {
+    const on = $("show-free").checked;
+    freeLines.visible = on; idFree.visible = on; picker.dirty = true; draw();
+  }
+
+  // -- drawing ---------------------------------------------------------------------------------
+  let hl = { face: null, edges: [], selFace: null, selEdges: [] };
+  function setOverlay(ids) {
+    const gl = R.gl, P = edgeRuns(ids);
+    gl.bindBuffer(gl.ARRAY_BUFFER, overlay.buffers.aPos); gl.bufferData(gl.ARRAY_BUFFER, P, gl.DYNAMIC_DRAW);
+    gl.bindBuffer(gl.ARRAY_BUFFER, overlay.buffers.aCol); gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(P.length), gl.DYNAMIC_DRAW);
+    overlay.count = P.length / 3;
+  }
+  function drawFace(f, rgb) {
+    const gl = R.gl;
+    gl.useProgram(R.mesh.p);
+    gl.uniformMatrix4fv(R.mesh.u.uViewProj, false, R.VP);
+    gl.uniformMatrix4fv(R.mesh.u.uModel, false, M.ident());
+    gl.uniform3fv(R.mesh.u.uColor, rgb);
+    gl.depthFunc(gl.LEQUAL);
+    gl.bindVertexArray(partMesh.vao);
+    gl.drawArrays(gl.TRIANGLES, 3 * S.face_start[f], 3 * S.face_count[f]);
+    gl.depthFunc(gl.LESS);
+  }
+  function drawEdges(ids, rgb) {
+    if (!ids.length) return;
+    setOverlay(ids);
+    const gl = R.gl, p = picker.prog, px = 2 / R.canvas.width, py = 2 / R.canvas.height;
+    gl.useProgram(p.p);
+    gl.uniformMatrix4fv(p.u.uViewProj, false, R.VP);
+    gl.uniform1f(p.u.uLift, 0.0002);
+    gl.uniform1f(p.u.uPointSize, 1);
+    gl.bindVertexArray(overlay.vao);
+    gl.disableVertexAttribArray(gl.getAttribLocation(p.p, "aCol"));
+    gl.vertexAttrib3fv(gl.getAttribLocation(p.p, "aCol"), rgb);
+    for (const [dx, dy] of [[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1]]) {
+      gl.uniform2f(p.u.uOffset, dx * px, dy * py);
+      gl.drawArrays(gl.LINES, 0, overlay.count);
+    }
+    gl.enableVertexAttribArray(gl.getAttribLocation(p.p, "aCol"));
+    gl.bindVertexArray(null);
+  }
+  function draw() {
+    if (!R || !S) return;
+    R.draw(cam);
+    if (hl.selFace !== null) drawFace(hl.selFace, SELECT_RGB);
+    if (hl.face !== null) drawFace(hl.face, HOVER_RGB);
+    drawEdges(hl.selEdges, SELECT_RGB);
+    drawEdges(hl.edges, HOVER_RGB);
+    picker.dirty = true;
+    api.draws++;
+  }
+
+  // -- hover, facts and selection --------------------------------------------------------------
+  async function factsOf(kind, id) {
+    const key = kind + id;
+    if (!cache.has(key)) cache.set(key, call("GET", `/api/${kind}?id=${id}`));
+    return cache.get(key);
+  }
+  function itemFor(h) {
+    const m = mode();
+    if (m === "face") return h.face === null ? null : { kind: "face", face: h.face };
+    if (m === "face_loop") {
+      const f = h.face !== null ? h.face : (h.edge !== null && S.edges[h.edge].faces.length ? S.edges[h.edge].faces[0] : null);
+      if (f === null) return null;
+      let loop = 0;
+      if (h.edge !== null) for (const [g, k] of S.edges[h.edge].loops) if (g === f) loop = k;
+      return { kind: "face_loop", face: f, loop };
+    }
+    if (h.edge === null) return null;
+    if (m === "shared" && S.edges[h.edge].faces.length !== 2) return null;
+    return { kind: m, edge: h.edge };
+  }
+  function highlight(item) {
+    hl.face = null; hl.edges = [];
+    if (item && item.kind === "face") hl.face = item.face;
+    else if (item && item.kind === "face_loop") hl.edges = S.faces[item.face].loops[item.loop];
+    else if (item) hl.edges = [item.edge];
+    draw();
+  }
+  async function showHover(item) {
+    const box = $("hover");
+    if (!item) { box.replaceChildren(el("div", "nothing under the cursor", "muted")); return; }
+    const f = item.kind === "face" || item.kind === "face_loop";
+    const d = await factsOf(f ? "face" : "edge", f ? item.face : item.edge);
+    if (api.hover !== item) return;  // the cursor has moved on
+    const rows = f ? [["face", `${d.id} (${d.kind})`], ["area mm²", d.area_mm2.toFixed(3)],
+      ["centroid K mm", fmt(d.centroid_K)], ["centroid W mm", fmt(d.centroid_W)], ["normal W", fmt(d.normal_W)],
+      ["loops", String(d.loops.length)]]
+      : [["edge", `${d.id} (${d.kind})`], ["length mm", d.length_mm.toFixed(3)], ["start K mm", fmt(d.start_K)],
+        ["end K mm", fmt(d.end_K)], ["start W mm", fmt(d.start_W)], ["end W mm", fmt(d.end_W)],
+        ["faces", d.faces.join(", ") || "none (free wire)"]];
+    if (item.kind === "face_loop") rows.splice(1, 0, ["loop", item.loop === 0 ? "0 (outer)" : String(item.loop)]);
+    facts(box, rows);
+  }
+  async function showPoint(p) {
+    const d = await call("GET", `/api/point?path=${p.path}&k=${p.k}`);
+    facts($("point"), [["point", `${p.k} of path ${p.path}`], ["status", d.status], ["reason", d.reason || "-"],
+      ["joints deg", d.joints ? fmt(d.joints) : "none"], ["config", JSON.stringify(d.config)],
+      ["wrist deg", d.wrist_deg === null ? "-" : d.wrist_deg.toFixed(2)],
+      ["limit deg", d.limit_deg === null ? "-" : `${d.limit_deg.toFixed(2)} (J${d.limit_joint})`],
+      ["TCP W mm", fmt(d.xyz_W)]]);
+  }
+  function onHover(x, y) {
+    const h = picker.at(x, y);
+    if (h.point) { showPoint(h.point).catch(() => {}); }
+    const item = itemFor(h), key = JSON.stringify(item);
+    if (key === JSON.stringify(api.hover)) return;
+    api.hover = item;
+    highlight(item);
+    showHover(item).catch(() => {});
+  }
+  async function select(item) {
+    if (!item) return;
+    const body = { mode: item.kind, face: item.face, edge: item.edge, loop: item.loop };
+    const d = await call("POST", "/api/selection", body);
+    api.selection = d;
+    hl.selFace = item.kind === "face" ? item.face : null;
+    hl.selEdges = item.kind === "face" ? [] : d.edges;
+    facts($("selection"), [["select", JSON.stringify(d.select)], ["edges", d.edges.join(", ")],
+      ["length mm", d.length_mm.toFixed(3)], ["found", d.message]]);
+    $("add-path").disabled = false;
+    draw();
+  }
+
+  // -- paths -----------------------------------------------------------------------------------
+  function drawPlan(plan) {
+    const old = pathItems[plan.index];
+    if (old) { R.lines = R.lines.filter((l) => l !== old.pts && l !== old.axes); picker.items = picker.items.filter((i) => i !== old.id); }
+    const P = new Float32Array(plan.P), n = plan.n, C = new Float32Array(3 * n), Cid = new Float32Array(3 * n);
+    for (let i = 0; i < n; i++) { C.set(plan.colors[plan.status[i]] || [0.8, 0.68, 0.3], 3 * i); Cid.set(code(3 + plan.index, i), 3 * i); }
+    const L = 0.012, A = new Float32Array(12 * n), AC = new Float32Array(12 * n);
+    for (let i = 0; i < n; i++) {
+      for (const [axis, rgb, o] of [[plan.Z, [0.1, 0.2, 0.95], 0], [plan.X, [0.9, 0.15, 0.1], 6]]) {
+        for (let k = 0; k < 3; k++) { A[12 * i + o + k] = P[3 * i + k]; A[12 * i + o + 3 + k] = P[3 * i + k] + L * axis[3 * i + k]; }
+        AC.set(rgb, 12 * i + o); AC.set(rgb, 12 * i + o + 3);
+      }
+    }
+    const axes = R.addLines(A, AC, R.gl.LINES), pts = R.addLines(P, C, R.gl.POINTS, 5);
+    pts.overlay = false;
+    pathItems[plan.index] = { pts, axes, id: picker.add(P, Cid, R.gl.POINTS, 7, 0.0003) };
+    api.plans[plan.index] = { worst: plan.worst, counts: plan.counts, n: plan.n, name: plan.name };
+    if (currentPath === plan.index) showPlan(plan);
+    draw();
+  }
+  function showPlan(plan) {
+    const rows = [["status", plan.worst], ["points", String(plan.n)]];
+    for (const [s, c] of Object.entries(plan.counts)) rows.push([s, String(c)]);
+    for (const p of plan.problems) rows.push(["problem", p]);
+    facts($("plan"), rows);
+  }
+  function showParams() {
+    const box = $("params");
+    box.replaceChildren();
+    const p = state.paths[currentPath];
+    if (!p) return;
+    for (const key of state.params) {
+      const row = el("label", null, "row");
+      row.append(el("span", key, "k"));
+      const vals = key === "spin_range" ? p[key] : [p[key]];
+      const inputs = vals.map((v) => {
+        const i = el("input");
+        i.id = `param-${key}${vals.length > 1 ? "-" + vals.indexOf(v) : ""}`;
+        if (key !== "frame") { i.type = "number"; i.step = "any"; }
+        i.value = v === null ? "" : String(v);
+        row.append(i);
+        return i;
+      });
+      inputs.forEach((i) => i.addEventListener("change", () => setParam(key, inputs)));
+      box.append(row);
+    }
+  }
+  async function setParam(key, inputs) {
+    const vals = inputs.map((i) => (key === "frame" ? i.value || null : Number(i.value)));
+    const d = await call("POST", "/api/set", { path: currentPath, key, value: key === "spin_range" ? vals : vals[0] });
+    setState(d.state);
+    drawPlan(d.plan);
+  }
+  function setState(st) {
+    state = st;
+    $("file").textContent = st.file;
+    $("dirty").textContent = st.unsaved ? "unsaved changes" : "saved";
+    $("undo").disabled = !st.undo; $("redo").disabled = !st.redo;
+    const sel = $("path-select");
+    sel.replaceChildren(...st.paths.map((p) => { const o = el("option", `${p.index}: ${p.name}`); o.value = String(p.index); return o; }));
+    if (currentPath === null || currentPath >= st.paths.length) currentPath = st.paths.length ? st.paths.length - 1 : null;
+    if (currentPath !== null) sel.value = String(currentPath);
+    const what = $("move-what"), keep = what.value;
+    what.replaceChildren(...Object.keys(st.placed).map((k) => { const o = el("option", k); o.value = k; return o; }));
+    if (keep in st.placed) what.value = keep;
+    showMove();
+    showParams();
+    diffSha = null; $("save").disabled = true;
+  }
+  function showMove() {
+    const box = $("move-fields"), p = state.placed[$("move-what").value];
+    box.replaceChildren();
+    if (!p) return;
+    ["x", "y", "z", "roll", "pitch", "yaw"].forEach((n, i) => {
+      const inp = el("input"); inp.type = "number"; inp.step = "any"; inp.id = `move-${n}`; inp.title = n + (i < 3 ? " mm" : " deg");
+      inp.value = String(i < 3 ? p.xyz[i] : p.rpy[i - 3]);
+      box.append(inp);
+    });
+  }
+  async function loadAll(data) {
+    buildPart(data);
+    setState(data.state);
+    draw();
+    for (const p of data.state.paths) drawPlan(await call("GET", `/api/plan?path=${p.index}`));
+  }
+
+  // -- controls --------------------------------------------------------------------------------
+  function wire(canvas) {
+    let down = null;
+    canvas.addEventListener("pointerdown", (e) => { down = { x: e.clientX, y: e.clientY }; });
+    canvas.addEventListener("pointerup", (e) => {
+      if (down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4 && e.button === 0) select(api.hover).catch(() => {});
+      down = null;
+    });
+    canvas.addEventListener("pointermove", (e) => {
+      if (e.buttons) return;
+      const b = canvas.getBoundingClientRect();
+      onHover(e.clientX - b.left, e.clientY - b.top);
+    });
+    for (const r of document.querySelectorAll('input[name="mode"]')) r.addEventListener("change", () => { api.hover = undefined; highlight(null); });
+    $("show-free").addEventListener("change", showFree);
+    $("add-path").addEventListener("click", async () => {
+      const name = $("path-name").value.trim() || undefined;
+      const d = await call("POST", "/api/paths", { select: api.selection.select, name });
+      currentPath = d.index;
+      setState(d.state);
+      drawPlan(d.plan);
+    });
+    $("path-select").addEventListener("change", async () => {
+      currentPath = Number($("path-select").value);
+      showParams();
+      showPlan(await call("GET", `/api/plan?path=${currentPath}`));
+    });
+    $("move-what").addEventListener("change", showMove);
+    $("move").addEventListener("click", async () => {
+      const v = ["x", "y", "z", "roll", "pitch", "yaw"].map((n) => Number($(`move-${n}`).value));
+      const d = await call("POST", "/api/move", { what: $("move-what").value, xyz: v.slice(0, 3), rpy: v.slice(3) });
+      await loadAll(d.scene);
+    });
+    for (const what of ["undo", "redo"]) $(what).addEventListener("click", async () => loadAll((await call("POST", `/api/${what}`)).scene));
+    $("diff").addEventListener("click", async () => {
+      const d = await call("GET", "/api/diff");
+      $("out").textContent = d.diff || "No changes to save.";
+      diffSha = d.sha256; $("save").disabled = !d.diff;
+    });
+    $("save").addEventListener("click", async () => {
+      const d = await call("POST", "/api/save", { diff: diffSha });
+      api.lastSaved = d.saved;
+      $("out").textContent = d.saved ? `Saved ${d.saved}.` : "Nothing to save.";
+      setState(d.state);
+    });
+    $("program").addEventListener("click", async () => {
+      $("out").textContent = "Planning the whole job...";
+      const d = await call("GET", `/api/program?lang=${encodeURIComponent($("lang").value)}`);
+      const names = Object.keys(d.files);
+      $("out").textContent = names.length ? names.map((n) => `// ${n}\n${d.files[n]}`).join("\n")
+        : `No program: the plan is ${d.status}.\n${d.problems.join("\n")}`;
+    });
+  }
+
+  async function main() {
+    const canvas = $("gl");
+    R = new Renderer(canvas);
+    picker = new Picker(R);
+    const data = await call("GET", "/api/scene");
+    const c = data.camera;
+    cam = new Camera(data.box[0], data.box[1]);
+    Object.assign(cam, { target: c.target.slice(), dist: c.dist, yaw: c.yaw, pitch: c.pitch });
+    cam.home = [c.target.slice(), c.dist];
+    cam.attach(canvas, draw);
+    wire(canvas);
+    const langs = await call("GET", "/api/languages");
+    $("lang").replaceChildren(...langs.languages.map((l) => { const o = el("option", l.label); o.value = l.name; return o; }));
+    $("lang").value = langs.default;
+    window.addEventListener("resize", draw);
+    api.viewProj = () => ({ m: Array.from(R.VP), w: canvas.clientWidth, h: canvas.clientHeight });
+    api.camera = () => ({ target: cam.target, dist: cam.dist, yaw: cam.yaw, pitch: cam.pitch });
+    await loadAll(data);
+    highlight(null);
+    showHover(null);
+    api.ready = true;
+  }
+  main().catch((e) => { api.error = String(e && e.stack || e); $("error").textContent = String(e.message || e); $("error").hidden = false; });
+})();
