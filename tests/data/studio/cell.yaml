@@ -1,4 +1,4 @@
-# The studio tests' cell: a KUKA KR 16-2 and the NIST CTC 01 part (copied next to this file by the tests).
+# The studio tests' cell: a KUKA KR 16-2 and the NIST CTC 01 part (linked next to this file by the tests).
 version: 1
 name: studio test cell
 robot:
@@ -12,8 +12,8 @@ work_object:
 workpiece:
   file: nist_ctc_01_asme1_rd.stp
 paths:
-  # the hexagon on top of the boss
-  - name: hexagon_top
-    select: {face_loop: {face: 67, loop: outer}}
+  # an inner loop of the top face (8 edges)
+  - name: inner_loop
+    select: {face_loop: {face: 3, loop: 11}}
     step: 2
     speed: 30

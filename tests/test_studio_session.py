@@ -1,0 +1,113 @@
+"""The studio's session (no HTTP): pick a face of a NIST part by a ray, turn it into a path, tilt it, save.
+
+The saved cell must equal ``tests/data/studio/expected.yaml`` byte for byte (the user's comments kept),
+and ``robsim run`` on it must plan the path that was built: the same TCP targets, every point ok.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import DATA
+from robsim import pipeline
+from robsim.errors import InputError
+from robsim.studio import Session
+
+STUDIO = DATA / "studio"
+PART = DATA / "nist" / "nist_ctc_01_asme1_rd.stp"
+
+
+@pytest.fixture(scope="module")
+def cell_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    d = tmp_path_factory.mktemp("studio")
+    shutil.copy(STUDIO / "cell.yaml", d / "cell.yaml")
+    os.symlink(PART, d / PART.name)
+    return d / "cell.yaml"
+
+
+@pytest.fixture(scope="module")
+def session(cell_file: Path) -> Session:
+    return Session(cell_file)
+
+
+def test_pick_select_add_tilt_save_run(session: Session, cell_file: Path, tmp_path: Path) -> None:
+    # the hexagon boss's top: z = 50 mm in the part, the part at (1100, 0, 300) mm in the world
+    hit = session.pick([1.1, 0.0, 0.6], [0.0, 0.0, -1.0])
+    assert hit["face"]["id"] == 67 and hit["face"]["kind"] == "plane"
+    assert hit["hit_W"] == pytest.approx([1100.0, 0.0, 350.0], abs=1e-6)
+    assert hit["face"]["area_mm2"] == pytest.approx(7014.805771, abs=1e-5)
+    assert hit["face"]["centroid_W"] == pytest.approx([1100.0, 0.0, 350.0], abs=1e-6)
+    assert hit["face"]["normal_W"] == pytest.approx([0.0, 0.0, 1.0], abs=1e-9)
+    assert hit["edge"]["faces"] == [67, 99]  # the nearest edge to the hit bounds the hexagon and its side
+
+    sel = session.selection("face", face=hit["face"]["id"])
+    assert sel["select"] == {"face": 67}
+    assert sel["edges"] == [266, 267, 268, 269, 270, 271]
+    assert sel["length_mm"] == pytest.approx(6 * 51.961524, abs=1e-5)  # a regular hexagon of 51.96 mm sides
+
+    i = session.add_path(sel["select"], name="hexagon", step=2)
+    assert i == 1
+    flat = session.plan(i)
+    session.set_param(i, "tilt", 10)
+    tilted = session.plan(i)
+    assert flat["worst"] == tilted["worst"] == "ok" and tilted["n"] == flat["n"] == 398
+    # the tilt turns the tool about its travel direction (x) by 10 deg: tool z leans away from the face normal
+    Z0, Z1 = np.reshape(flat["Z"], (-1, 3)), np.reshape(tilted["Z"], (-1, 3))
+    mid = slice(60, 330)  # process points, clear of approach, retract and the blended corners
+    ang = np.degrees(np.arccos(np.clip(np.einsum("ij,ij->i", Z0[mid], Z1[mid]), -1, 1)))
+    assert np.allclose(ang, 10.0, atol=0.05), (ang.min(), ang.max())
+
+    point = session.point(i, 100)
+    assert point["status"] == "ok" and len(point["joints"]) == 6
+    assert point["margins"] == {"wrist": 10.0, "limit": 5.0}
+
+    diff = session.diff()
+    changed = [line for line in diff.splitlines()[2:] if line[:1] in "+-"]
+    assert changed == ["+  - name: hexagon", "+    select: {face: 67}", "+    step: 2", "+    tilt: 10"]
+    assert cell_file.read_text() == (STUDIO / "cell.yaml").read_text()  # nothing written before save
+    session.save()
+    assert cell_file.read_text() == (STUDIO / "expected.yaml").read_text()
+
+    res = pipeline.run(cell_file, tmp_path / "out", report=False)
+    assert res.summary["status"] == "ok" and res.plan.names == ["inner_loop", "hexagon"]
+    built = session._plans[i][1]
+    assert np.allclose(res.plan.targets[1], built.targets[0], atol=1e-12)  # the same TCP targets
+    assert res.plan.plans[1].counts()["ok"] == 398
+
+
+def test_undo_redo_and_refusals(session: Session, cell_file: Path) -> None:
+    before = session.text
+    session.move("work_object", xyz=[1150, 0, 300], rpy=[0, 0, 90])
+    assert "user_frame: {xyz: [1150, 0, 300], rpy: [0, 0, 90]}" in session.text
+    assert np.allclose(session.X_WK[:3, 3], [1.15, 0.0, 0.3])
+    assert session.undo() and session.text == before
+    assert np.allclose(session.X_WK[:3, 3], [1.1, 0.0, 0.3])
+    assert session.redo() and "1150" in session.text
+    assert session.undo() and session.text == before
+
+    with pytest.raises(InputError, match="tilt"):
+        session.set_param(0, "tilt", 200)  # outside the cell file's -90..90 deg
+    with pytest.raises(InputError, match="not a path parameter"):
+        session.set_param(0, "name", "x")
+    with pytest.raises(InputError, match="is not a face"):
+        session.face(10_000)
+    with pytest.raises(InputError, match="selection mode"):
+        session.selection("blob", face=1)
+    with pytest.raises(InputError, match="two faces"):
+        session.selection("shared", faces=[3])
+    with pytest.raises(InputError, match="cannot be moved"):
+        session.move("robot", xyz=[0, 0, 0], rpy=[0, 0, 0])
+    with pytest.raises(InputError, match="finite"):
+        session.move("base", xyz=[0, float("nan"), 0], rpy=[0, 0, 0])
+    assert session.text == before  # a refused edit changes nothing
+
+    session.set_param(0, "speed", 25)
+    cell_file.write_text(cell_file.read_text() + "# edited elsewhere\n")
+    with pytest.raises(InputError, match="changed on disk"):
+        session.save()
+    assert cell_file.read_text().endswith("# edited elsewhere\n")
