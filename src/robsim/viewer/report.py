@@ -8,10 +8,10 @@ reaches the page as text: the title through ``html.escape``, everything else ins
 scene, written into the page with ``textContent`` (and kept out of plotly, which reads markup).
 
 The page carries its own data and code: the scene (:meth:`Scene.encode`, gzip + base64), a small
-WebGL2 renderer written for RobSim (``report.js``: Phong shading, orbit/pan/zoom camera, grid
-floor), and plotly.js from the installed ``plotly`` package, gzip-compressed and unpacked in the
-browser with ``DecompressionStream``. It opens from a ``file://`` URL with no server and no
-network. The same scene gives the same bytes.
+WebGL2 renderer written for RobSim (``gl.js``, shared with the studio, and ``report.js``: Phong
+shading, orbit/pan/zoom camera, grid floor), and plotly.js from the installed ``plotly`` package,
+gzip-compressed and unpacked in the browser with ``DecompressionStream``. It opens from a
+``file://`` URL with no server and no network. The same scene gives the same bytes.
 """
 
 from __future__ import annotations
@@ -65,7 +65,7 @@ def render_report(scene: Scene, *, fps: float = 25.0, max_samples: int = 3000) -
     parts = {
         "title": html.escape(scene.title),
         "css": _read("report.css"),
-        "js": _read("report.js"),
+        "js": _read("gl.js") + "\n" + _read("report.js"),
         "meta": _gz64(meta.encode("utf-8")),
         "blob": _gz64(blob),
         "plotly": _plotly_gz64(),
