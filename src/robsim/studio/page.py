@@ -56,12 +56,12 @@ _TEMPLATE = """<!doctype html>
   <div id="hint">hover: highlight &middot; click: select &middot; drag: orbit &middot; right-drag: pan &middot; wheel: zoom</div>
 </section>
 <aside id="panel">
-  <h2>Under the cursor</h2><div id="hover" class="facts"></div>
+  <h2>Under the cursor</h2><div id="hover" class="facts"></div><div id="point" class="facts"></div>
   <h2>Selection</h2><div id="selection" class="facts"></div>
   <div class="row"><input id="path-name" placeholder="path name" aria-label="path name">
     <button id="add-path" type="button" disabled>Add path</button></div>
   <h2>Paths</h2><select id="path-select" aria-label="path"></select>
-  <div id="params"></div><div id="plan" class="facts"></div><div id="point" class="facts"></div>
+  <div id="params"></div><div id="plan" class="facts"></div>
   <h2>Place</h2>
   <div class="row"><select id="move-what" aria-label="what to move"></select></div>
   <div class="row" id="move-fields"></div>

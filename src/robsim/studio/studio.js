@@ -56,11 +56,13 @@ in vec3 vC; out vec4 outColor;
 void main() { outColor = vec4(vC, 1.0); }`;
   const code = (type, id) => [(id & 255) / 255, ((id >> 8) & 255) / 255, type / 255];
 
+  // Two id targets: layer 0 holds the faces and edges, layer 1 the faces (for depth) and the path points, so
+  // that points lying on an edge (a path along it) do not hide the edge from the pick.
   class Picker {
     constructor(R) {
       this.R = R; const gl = R.gl;
       this.prog = program(gl, ID_VS, ID_FS);
-      this.fbo = gl.createFramebuffer(); this.color = gl.createRenderbuffer(); this.depth = gl.createRenderbuffer();
+      this.targets = [0, 1].map(() => ({ fbo: gl.createFramebuffer(), color: gl.createRenderbuffer(), depth: gl.createRenderbuffer() }));
       this.items = []; this.w = 0; this.h = 0; this.dirty = true;
     }
     vao(P, C) {
@@ -77,18 +79,25 @@ void main() { outColor = vec4(vC, 1.0); }`;
       gl.bindVertexArray(null);
       return { vao, buffers, count: P.length / 3 };
     }
-    add(P, C, mode, size, lift) { const it = { ...this.vao(P, C), mode, size: size || 1, lift: lift || 0, visible: true }; this.items.push(it); return it; }
+    // layers: [0, 1] for the faces, [0] for edges, [1] for path points
+    add(P, C, mode, size, lift, layers) {
+      const it = { ...this.vao(P, C), mode, size: size || 1, lift: lift || 0, visible: true, layers };
+      this.items.push(it);
+      return it;
+    }
     size() {
       const gl = this.R.gl, c = this.R.canvas;
       if (c.width === this.w && c.height === this.h) return;
       this.w = c.width; this.h = c.height;
-      gl.bindRenderbuffer(gl.RENDERBUFFER, this.color);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, this.w, this.h);
-      gl.bindRenderbuffer(gl.RENDERBUFFER, this.depth);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, this.w, this.h);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, this.color);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, this.depth);
+      for (const t of this.targets) {
+        gl.bindRenderbuffer(gl.RENDERBUFFER, t.color);
+        gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, this.w, this.h);
+        gl.bindRenderbuffer(gl.RENDERBUFFER, t.depth);
+        gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, this.w, this.h);
+        gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
+        gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, t.color);
+        gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, t.depth);
+      }
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       this.dirty = true;
     }
@@ -96,41 +105,49 @@ void main() { outColor = vec4(vC, 1.0); }`;
       const gl = this.R.gl;
       this.size();
       if (!this.dirty || !this.R.VP) return;
-      gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
-      gl.viewport(0, 0, this.w, this.h);
-      gl.clearColor(0, 0, 0, 0);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       gl.useProgram(this.prog.p);
       gl.uniformMatrix4fv(this.prog.u.uViewProj, false, this.R.VP);
       gl.uniform2f(this.prog.u.uOffset, 0, 0);
-      for (const it of this.items) {
-        if (!it.visible) continue;
-        gl.uniform1f(this.prog.u.uPointSize, it.size);
-        gl.uniform1f(this.prog.u.uLift, it.lift);
-        gl.bindVertexArray(it.vao);
-        gl.drawArrays(it.mode, 0, it.count);
-      }
+      gl.clearColor(0, 0, 0, 0);
+      this.targets.forEach((t, layer) => {
+        gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
+        gl.viewport(0, 0, this.w, this.h);
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+        for (const it of this.items) {
+          if (!it.visible || !it.layers.includes(layer)) continue;
+          gl.uniform1f(this.prog.u.uPointSize, it.size);
+          gl.uniform1f(this.prog.u.uLift, it.lift);
+          gl.bindVertexArray(it.vao);
+          gl.drawArrays(it.mode, 0, it.count);
+        }
+      });
       gl.bindVertexArray(null);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       gl.clearColor(0.965, 0.97, 0.975, 1);
       this.dirty = false;
     }
+    read(layer, px, py, r) {
+      const gl = this.R.gl, n = 2 * r + 1, buf = new Uint8Array(n * n * 4);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.targets[layer].fbo);
+      gl.readPixels(px - r, py - r, n, n, gl.RGBA, gl.UNSIGNED_BYTE, buf);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      return buf;
+    }
     // what lies under canvas pixel (x, y) (CSS px): the face at it, the nearest edge and path point within PICK_PX
     at(x, y) {
       this.render();
-      const gl = this.R.gl, dpr = this.R.canvas.width / this.R.canvas.clientWidth, r = Math.ceil(PICK_PX * dpr);
-      const px = Math.round(x * dpr), py = this.h - 1 - Math.round(y * dpr), n = 2 * r + 1;
-      const buf = new Uint8Array(n * n * 4);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
-      gl.readPixels(px - r, py - r, n, n, gl.RGBA, gl.UNSIGNED_BYTE, buf);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      const dpr = this.R.canvas.width / this.R.canvas.clientWidth, r = Math.ceil(PICK_PX * dpr), n = 2 * r + 1;
+      const px = Math.round(x * dpr), py = this.h - 1 - Math.round(y * dpr);
       const out = { face: null, edge: null, point: null }, best = { edge: Infinity, point: Infinity };
-      for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
-        const o = (j * n + i) * 4, type = buf[o + 2], id = buf[o] + 256 * buf[o + 1], d = Math.hypot(i - r, j - r);
-        if (!buf[o + 3] || type === 0) continue;
-        if (i === r && j === r && type === 1) out.face = id;
-        if (type === 2 && d < best.edge) { best.edge = d; out.edge = id; }
-        if (type >= 3 && d < best.point) { best.point = d; out.point = { path: type - 3, k: id }; }
+      for (const layer of [0, 1]) {
+        const buf = this.read(layer, px, py, r);
+        for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+          const o = (j * n + i) * 4, type = buf[o + 2], id = buf[o] + 256 * buf[o + 1], d = Math.hypot(i - r, j - r);
+          if (!buf[o + 3] || type === 0) continue;
+          if (layer === 0 && i === r && j === r && type === 1) out.face = id;
+          if (layer === 0 && type === 2 && d < best.edge) { best.edge = d; out.edge = id; }
+          if (layer === 1 && type >= 3 && d < best.point) { best.point = d; out.point = { path: type - 3, k: id }; }
+        }
       }
       return out;
     }
@@ -138,7 +155,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
 
   // -- the page state --------------------------------------------------------------------------
   let R, cam, picker, S = null, state = null, partMesh = null, edgeLines = null, freeLines = null;
-  let idEdges = null, idFree = null, overlay = null, diffSha = null, currentPath = null;
+  let idEdges = null, idFree = null, overlay = null, diffSha = null, currentPath = null, lastPoint = null;
   const pathItems = {}, cache = new Map();
 
   function mode() { return document.querySelector('input[name="mode"]:checked').value; }
@@ -169,12 +186,12 @@ void main() { outColor = vec4(vC, 1.0); }`;
       for (let t = S.face_start[f]; t < S.face_start[f] + S.face_count[f]; t++)
         for (let k = 0; k < 3; k++) { P.set(V.subarray(3 * T[3 * t + k], 3 * T[3 * t + k] + 3), 9 * t + 3 * k); C.set(c, 9 * t + 3 * k); }
     }
-    picker.add(P, C, R.gl.TRIANGLES, 1, 0);
+    picker.add(P, C, R.gl.TRIANGLES, 1, 0, [0, 1]);
     const idRuns = (ids) => {
       const Pe = edgeRuns(ids), Ce = new Float32Array(Pe.length);
       let o = 0;
       for (const e of ids) { const c = code(2, e); for (let i = 0; i < S.edge_count[e]; i++, o += 3) Ce.set(c, o); }
-      return picker.add(Pe, Ce, R.gl.LINES, 1, 0.00005);
+      return picker.add(Pe, Ce, R.gl.LINES, 1, 0.00005, [0]);
     };
     idEdges = idRuns(part); idFree = idRuns(free);
     overlay = picker.vao(new Float32Array(6), new Float32Array(6));
@@ -286,8 +303,9 @@ void main() { outColor = vec4(vC, 1.0); }`;
       ["TCP W mm", fmt(d.xyz_W)]]);
   }
   function onHover(x, y) {
-    const h = picker.at(x, y);
-    if (h.point) { showPoint(h.point).catch(() => {}); }
+    const h = picker.at(x, y), pk = JSON.stringify(h.point);
+    if (h.point && pk !== lastPoint) showPoint(h.point).catch(() => {});
+    lastPoint = pk;
     const item = itemFor(h), key = JSON.stringify(item);
     if (key === JSON.stringify(api.hover)) return;
     api.hover = item;
@@ -322,7 +340,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     }
     const axes = R.addLines(A, AC, R.gl.LINES), pts = R.addLines(P, C, R.gl.POINTS, 5);
     pts.overlay = false;
-    pathItems[plan.index] = { pts, axes, id: picker.add(P, Cid, R.gl.POINTS, 7, 0.0003) };
+    pathItems[plan.index] = { pts, axes, id: picker.add(P, Cid, R.gl.POINTS, 7, 0.0003, [1]) };
     api.plans[plan.index] = { worst: plan.worst, counts: plan.counts, n: plan.n, name: plan.name };
     if (currentPath === plan.index) showPlan(plan);
     draw();

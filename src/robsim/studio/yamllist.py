@@ -42,6 +42,11 @@ def _last_line_end(text: str, i: int) -> int:
     return len(text) if nl < 0 else nl + 1
 
 
+def _line(prefix: str, eol: str) -> str:
+    """``prefix`` ending with a line break (one added when the text ends mid-line)."""
+    return prefix if (not prefix or prefix.endswith("\n")) else prefix + eol
+
+
 def append_yaml_item(text: str, key: str, item: dict[str, Any], *, source_name: str = "the YAML text") -> str:
     """``text`` with ``item`` appended to the block list at the dotted ``key``.
 
@@ -67,14 +72,18 @@ def append_yaml_item(text: str, key: str, item: dict[str, Any], *, source_name: 
     if node is None:
         if "." in key:
             raise InputError(f"{source_name} has no list {key!r} to add to.")
-        body = text if (not text or text.endswith("\n")) else text + eol
-        new = body + f"{format_scalar(key)}:" + eol + eol.join(_item_lines(item, 2)) + eol
+        new = _line(text, eol) + f"{format_scalar(key)}:" + eol + eol.join(_item_lines(item, 2)) + eol
     elif isinstance(node, yaml.ScalarNode) and node.tag.endswith(":null"):
         at = _last_line_end(text, int(node.end_mark.index) + 1)
-        new = text[:at] + eol.join(_item_lines(item, 2)) + eol + text[at:]
+        new = _line(text[:at], eol) + eol.join(_item_lines(item, 2)) + eol + text[at:]
     elif not isinstance(node, yaml.SequenceNode):
         raise InputError(f"{source_name}: {key!r} is not a list.")
-    elif node.flow_style or not node.value:
+    elif node.flow_style and not node.value:  # "paths: []": the empty flow list gives way to a block list
+        start, end = int(node.start_mark.index), int(node.end_mark.index)
+        rest = text[:start].rstrip(" ") + text[end:]
+        at = _last_line_end(rest, start)
+        new = _line(rest[:at], eol) + eol.join(_item_lines(item, 2)) + eol + rest[at:]
+    elif node.flow_style:
         raise InputError(f"{source_name}: {key!r} is a flow list ([...]); write it as a block list (one '- ' "
                          "line per item) to add to it.")
     else:
@@ -85,9 +94,11 @@ def append_yaml_item(text: str, key: str, item: dict[str, Any], *, source_name: 
             inner = last.value[-1][1] if isinstance(last, yaml.MappingNode) else last.value[-1]
             end = int(inner.end_mark.index)
         at = _last_line_end(text, end)
-        prefix = text[:at] if text[:at].endswith("\n") else text[:at] + eol
-        new = prefix + eol.join(_item_lines(item, col)) + eol + text[at:]
-    got = yaml.safe_load(new)
+        new = _line(text[:at], eol) + eol.join(_item_lines(item, col)) + eol + text[at:]
+    try:
+        got = yaml.safe_load(new)
+    except yaml.YAMLError as exc:  # pragma: no cover - a bug of ours, not of the input
+        raise RobSimError(f"adding to {key!r} in {source_name} gave invalid YAML ({exc}); nothing changed.") from None
     want = _appended(old, key.split("."), item)
     if got != want:
         raise RobSimError(f"adding to {key!r} in {source_name} did not read back as written; nothing changed.")

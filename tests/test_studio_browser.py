@@ -1,0 +1,195 @@
+"""The studio in headless Chromium, driven with real mouse and keyboard events.
+
+Hover the hexagon face of the NIST CTC 01 part at its screen position (projected in Python from the
+camera the server sets), check that it lights up and that the panel names it, click to select it,
+add it as a path, set its step and tilt, look at the diff and save: the file equals
+``tests/data/studio/expected.yaml``. Then every selection mode is hovered and screenshot, a path
+point's facts are read, and the server's refusals (foreign Host or Origin, non-JSON posts, bad ids)
+are checked over HTTP. The page is opened with Playwright's ``bypass_csp`` only because Playwright's
+own waits evaluate script text, which the studio's Content-Security-Policy forbids.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import urllib.error
+import urllib.request
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from conftest import DATA
+from robsim.errors import InputError
+from robsim.studio import Session
+from robsim.studio import geometry as geo
+from robsim.studio.server import serve
+
+STUDIO = DATA / "studio"
+PART = DATA / "nist" / "nist_ctc_01_asme1_rd.stp"
+
+
+@pytest.fixture(scope="module")
+def studio(tmp_path_factory: pytest.TempPathFactory) -> Any:
+    d = tmp_path_factory.mktemp("studio_browser")
+    shutil.copy(STUDIO / "cell.yaml", d / "cell.yaml")
+    os.symlink(PART, d / PART.name)
+    session = Session(d / "cell.yaml")
+    srv = serve(session, "127.0.0.1", 0)
+    yield srv
+    srv.stop()
+
+
+@pytest.fixture(scope="module")
+def page(browser: Any, studio: Any) -> Any:
+    pg = browser.new_page(viewport={"width": 1400, "height": 900}, bypass_csp=True)
+    pg.problems = []
+    pg.on("console", lambda m: pg.problems.append(m.text) if m.type == "error" else None)
+    pg.on("pageerror", lambda e: pg.problems.append(str(e)))
+    pg.goto(studio.url)
+    pg.wait_for_function("window.studio.ready || window.studio.error", timeout=180_000)
+    assert pg.evaluate("window.studio.error") is None
+    yield pg
+    pg.close()
+
+
+def _on_screen(page: Any, studio: Any, P_W: np.ndarray, face: int | None = None) -> tuple[float, float]:
+    """Page position of world point P_W (m) under the server's camera; with ``face``, the ray from the eye
+    must hit that face first (the point is not hidden)."""
+    cam = geo.camera_for(*_box(studio))
+    box = page.locator("#gl").bounding_box()
+    if face is not None:
+        eye = geo.eye(cam)
+        assert studio.session.pick(eye, P_W - eye)["face"]["id"] == face
+    x, y = geo.project(cam, P_W, box["width"], box["height"])[0]
+    return box["x"] + float(x), box["y"] + float(y)
+
+
+def _box(studio: Any) -> tuple[np.ndarray, np.ndarray]:
+    s = studio.session
+    V, T = s.workpiece.mesh()
+    P = V[np.unique(T[s.workpiece.mesh_face_ids() >= 0])] @ s.X_WK[:3, :3].T + s.X_WK[:3, 3]
+    return P.min(axis=0), P.max(axis=0)
+
+
+def _pixel(page: Any, x: float, y: float) -> np.ndarray:
+    from io import BytesIO
+
+    from PIL import Image
+
+    png = page.screenshot(clip={"x": x - 1, "y": y - 1, "width": 3, "height": 3})
+    return np.asarray(Image.open(BytesIO(png)).convert("RGB"), dtype=int)[1, 1]
+
+
+def _hover(page: Any, x: float, y: float, test: str) -> None:
+    page.mouse.move(x - 30, y - 30)
+    page.mouse.move(x, y, steps=3)
+    page.wait_for_function(test, timeout=20_000)
+
+
+def test_hover_select_add_tilt_save(page: Any, studio: Any, artifacts: Path) -> None:
+    vp = page.evaluate("window.studio.viewProj()")
+    cam = geo.camera_for(*_box(studio))
+    assert np.allclose(np.reshape(vp["m"], (4, 4)).T, geo.view_proj(cam, vp["w"] / vp["h"]), atol=1e-5)
+
+    page.click('input[name="mode"][value="face"]')
+    P = np.array([1.1 + 0.02, 0.0, 0.35])  # on the hexagon top (face 67), beside the path's approach line
+    x, y = _on_screen(page, studio, P, face=67)
+    before = _pixel(page, x, y)
+    _hover(page, x, y, "window.studio.hover && window.studio.hover.face === 67")
+    page.wait_for_function("document.getElementById('hover').textContent.includes('67 (plane)')")
+    after = _pixel(page, x, y)
+    assert np.abs(after - before).max() > 60, (before, after)
+    assert after[0] > after[1] > after[2]  # the hover orange
+    panel = page.locator("#hover").inner_text()
+    assert "7014.806" in panel and "1100.000, 0.000, 350.000" in panel  # area mm², centroid in the world
+    page.screenshot(path=str(artifacts / "studio_face.png"))
+
+    page.mouse.click(x, y)
+    page.wait_for_function("window.studio.selection && window.studio.selection.select.face === 67")
+    assert '{"face":67}' in page.locator("#selection").inner_text()
+
+    page.fill("#path-name", "hexagon")
+    page.click("#add-path")
+    page.wait_for_function("window.studio.plans[1] && window.studio.plans[1].worst === 'ok'", timeout=60_000)
+    for key, value in (("step", "2"), ("tilt", "10")):
+        n = page.evaluate("window.studio.draws")
+        page.fill(f"#param-{key}", value)
+        page.keyboard.press("Tab")
+        page.wait_for_function(f"window.studio.draws > {n} && window.studio.busy === 0", timeout=60_000)
+    assert page.evaluate("window.studio.plans[1]") == {"worst": "ok", "counts": {"ok": 398}, "n": 398, "name": "hexagon"}
+
+    page.click("#diff")
+    page.wait_for_function("document.getElementById('out').textContent.includes('+    tilt: 10')")
+    assert studio.session.path.read_text() == (STUDIO / "cell.yaml").read_text()  # shown, not written
+    page.click("#save")
+    page.wait_for_function("window.studio.lastSaved !== null")
+    assert studio.session.path.read_text() == (STUDIO / "expected.yaml").read_text()
+    assert page.locator("#dirty").inner_text() == "saved"
+    assert page.problems == []
+
+
+def test_modes_and_points(page: Any, studio: Any, artifacts: Path) -> None:
+    s = studio.session
+    e = s.edge(270)  # a hexagon edge: faces 67 (top) and 99 (side)
+    mid = (np.array(e["start_W"]) + np.array(e["end_W"])) / 2000.0
+    x, y = _on_screen(page, studio, mid)
+    for mode, test in (("edge", "h.edge === 270"), ("chain", "h.edge === 270"), ("shared", "h.edge === 270"),
+                       ("face_loop", "h.face !== null && h.kind === 'face_loop'")):
+        page.click(f'input[name="mode"][value="{mode}"]')
+        _hover(page, x, y, f"(h => h && {test})(window.studio.hover)")
+        page.screenshot(path=str(artifacts / f"studio_{mode}.png"))
+    hover = page.locator("#hover").inner_text()
+    assert "loop" in hover and "face" in hover
+    page.click('input[name="mode"][value="edge"]')
+    _hover(page, x, y, "(h => h && h.edge === 270)(window.studio.hover)")
+    assert "51.962" in page.locator("#hover").inner_text()  # the edge's length, mm
+
+    plan = s.plan(1)
+    P = np.reshape(plan["P"], (-1, 3))
+    px, py = _on_screen(page, studio, P[200])
+    page.mouse.move(px, py)
+    page.wait_for_function("document.getElementById('point').textContent.includes('status')", timeout=20_000)
+    text = page.locator("#point").inner_text()
+    assert "ok" in text and "joints deg" in text
+    page.screenshot(path=str(artifacts / "studio_point.png"))
+    assert page.problems == []
+
+
+def _request(studio: Any, path: str, body: Any = None, headers: dict[str, str] | None = None) -> tuple[int, Any]:
+    data = None if body is None else (body if isinstance(body, bytes) else json.dumps(body).encode())
+    h = {"Content-Type": "application/json"} if body is not None else {}
+    req = urllib.request.Request(studio.url + path, data=data, headers={**h, **(headers or {})})
+    try:
+        with urllib.request.urlopen(req, timeout=60) as r:
+            return r.status, json.loads(r.read())
+    except urllib.error.HTTPError as exc:
+        return exc.code, json.loads(exc.read())
+
+
+def test_server_refusals_and_escaping(page: Any, studio: Any) -> None:
+    assert _request(studio, "/api/face?id=67")[1]["area_mm2"] == pytest.approx(7014.805771)
+    assert _request(studio, "/api/face?id=9999") == (400, {"error": "face 9999 is not a face of the workpiece (it has "
+                                                                     "139: 0..138)."})
+    assert _request(studio, "/api/nothing")[0] == 404
+    assert _request(studio, "/api/state", headers={"Host": "evil.example:80"})[0] == 403
+    assert _request(studio, "/api/undo", {}, headers={"Origin": "http://evil.example"})[0] == 403
+    assert _request(studio, "/api/undo", {}, headers={"Content-Type": "text/plain"})[0] == 415
+    assert _request(studio, "/api/undo", b"{not json")[0] == 400
+    assert _request(studio, "/api/set", {"path": 0, "key": "tilt", "value": 500})[0] == 400
+    with urllib.request.urlopen(studio.url + "/", timeout=30) as r:
+        assert "connect-src 'self'" in r.headers["Content-Security-Policy"]
+    with pytest.raises(InputError, match="--allow-remote"):
+        serve(studio.session, "0.0.0.0", 0)
+
+    # a hostile path name reaches the page as text only
+    name = '<img src=x onerror="window.pwned=1">'
+    code, d = _request(studio, "/api/paths", {"select": {"face": 67}, "name": name})
+    assert code == 200
+    page.reload()
+    page.wait_for_function("window.studio.ready", timeout=180_000)
+    assert page.locator("#path-select option").last.inner_text().endswith(name)
+    assert page.locator("img").count() == 0 and page.evaluate("window.pwned") is None
