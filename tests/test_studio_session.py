@@ -111,3 +111,44 @@ def test_undo_redo_and_refusals(session: Session, cell_file: Path) -> None:
     with pytest.raises(InputError, match="changed on disk"):
         session.save()
     assert cell_file.read_text().endswith("# edited elsewhere\n")
+
+
+def test_apply_and_program(session: Session) -> None:
+    from robsim import post
+
+    before = session.text
+    session.apply({"paths[1].spin_range": [-90, 90], "work_object.user_frame.xyz": [1120, 0, 300]})
+    assert session.cell.spec.paths[1].spin_range == (-90.0, 90.0)
+    assert "user_frame: {xyz: [1120, 0, 300]}" in session.text
+    assert session.undo() and session.text == before  # one suggestion, one undo step
+    with pytest.raises(InputError, match="not a key the studio applies"):
+        session.apply({"workpiece.file": "other.stp"})
+
+    job = session.program()
+    assert job["language"] == post.default_language(session.robot.brand)
+    assert job["status"] == "ok" and job["exit_code"] == 0 and job["suggestions"] == []
+    main = "\n".join(job["files"].values())
+    assert len(job["files"]) >= 1 and main.count("\n") > 100
+
+
+def test_starter_cell_and_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from robsim import cell as cellmod
+    from robsim.cli import main
+    from robsim.cli.studio import starter_cell
+
+    part = tmp_path / PART.name
+    os.symlink(PART, part)
+    out = starter_cell(part, "kuka_kr16_2")
+    assert out == tmp_path / "nist_ctc_01_asme1_rd.cell.yaml"
+    c = cellmod.load(out)
+    assert c.spec.robot.id == "kuka_kr16_2" and c.spec.paths == [] and c.spec.workpiece.file == PART.name
+    assert c.X_WO[0, 3] == pytest.approx(round(c.robot.reach * 500) / 1000)  # half the reach in front of the robot
+    with pytest.raises(InputError, match="exists already"):
+        starter_cell(part, "kuka_kr16_2")
+
+    assert main(["studio"]) == 2
+    assert "give a cell file" in capsys.readouterr().err
+    assert main(["studio", str(out), "--host", "0.0.0.0"]) == 2
+    assert "--allow-remote" in capsys.readouterr().err
+    assert main(["studio", "--new", str(part)]) == 2
+    assert "--robot" in capsys.readouterr().err

@@ -69,6 +69,7 @@ _TEMPLATE = """<!doctype html>
   <h2>Program</h2>
   <div class="row"><select id="lang" aria-label="controller language"></select>
     <button id="program" type="button">Generate</button></div>
+  <div id="suggestions"></div>
 </aside>
 </main>
 <section id="text"><pre id="out"></pre></section>

@@ -16,7 +16,8 @@ API (JSON; lengths mm and angles deg, scene geometry m):
   ``GET /api/languages``; ``GET /api/program?lang=NAME``; ``GET /api/diff``.
 - ``POST /api/pick`` ``{origin, dir, free}`` (m, world); ``/api/selection`` ``{mode, face, edge, loop,
   faces, edges}``; ``/api/paths`` ``{select, name?}``; ``/api/set`` ``{path, key, value}``;
-  ``/api/move`` ``{what, xyz, rpy}``; ``/api/undo``, ``/api/redo``; ``/api/save`` ``{diff}`` (the sha256
+  ``/api/move`` ``{what, xyz, rpy}``; ``/api/apply`` ``{changes}`` (a suggestion's); ``/api/undo``,
+  ``/api/redo``; ``/api/save`` ``{diff}`` (the sha256
   of the diff the user was shown: a save writes only what was shown).
 """
 
@@ -142,6 +143,9 @@ class StudioServer:
             return {"plan": s.plan(i), "state": self.state()}  # type: ignore[arg-type]
         if route == "/api/move":
             s.move(str(body.get("what")), xyz=body.get("xyz"), rpy=body.get("rpy"))
+            return {"scene": self.scene()}
+        if route == "/api/apply":
+            s.apply(body.get("changes"))  # type: ignore[arg-type]
             return {"scene": self.scene()}
         if route in ("/api/undo", "/api/redo"):
             done = s.undo() if route == "/api/undo" else s.redo()

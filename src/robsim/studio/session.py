@@ -22,6 +22,7 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import math
+import re
 import threading
 from pathlib import Path
 from typing import Any
@@ -46,6 +47,8 @@ MOVABLE = {"work_object": "work_object.user_frame", "base": "robot.base", "workp
 """What can be moved by typed values, and its key in the cell file (``fixture:N`` adds ``fixtures.N.placement``)."""
 
 _UNDO_DEPTH = 200
+_APPLY_KEY = re.compile(r"(work_object\.(user_frame|object_frame)|robot\.base|workpiece\.placement|fixtures\[\d+\]\.placement)"
+                        r"(\.(xyz|rpy|quat))?|paths\[\d+\]\.(" + "|".join(PATH_PARAMS) + ")")
 
 
 def _num(v: float) -> float | int:
@@ -281,6 +284,24 @@ class Session:
         if not isinstance(v, (list, tuple)) or len(v) != 3:
             raise InputError(f"{what} {v!r} must be three numbers.")
         return [Session._param_value(what, x) for x in v]
+
+    def apply(self, changes: dict[str, Any]) -> None:
+        """Apply a suggestion's ``changes`` (``{"paths[1].spin_range": [-90, 90], "work_object.user_frame.xyz":
+        [...]}``, cell file units, the spelling of ``summary.json``) as one edit (one undo step).
+
+        Only placements and path parameters may change: keys under ``work_object``, ``robot.base``,
+        ``workpiece.placement``, ``fixtures[i].placement`` and ``paths[i].<one of PATH_PARAMS>``.
+        """
+        from robsim.calibrate.yamledit import update_yaml_value
+
+        if not isinstance(changes, dict) or not changes:
+            raise InputError("a suggestion's changes must be a non-empty mapping of cell keys to values.")
+        text = self.text
+        for key, value in changes.items():
+            if not isinstance(key, str) or not _APPLY_KEY.fullmatch(key):
+                raise InputError(f"{key!r} is not a key the studio applies (placements and path parameters only).")
+            text = update_yaml_value(text, re.sub(r"\[(\d+)\]", r".\1", key), value, source_name=str(self.path))
+        self._edit(text)
 
     def undo(self) -> bool:
         """Go back one edit (False when there is none)."""

@@ -462,7 +462,22 @@ void main() { outColor = vec4(vC, 1.0); }`;
       const names = Object.keys(d.files);
       $("out").textContent = names.length ? names.map((n) => `// ${n}\n${d.files[n]}`).join("\n")
         : `No program: the plan is ${d.status}.\n${d.problems.join("\n")}`;
+      showSuggestions(d.suggestions);
     });
+  }
+
+  function showSuggestions(items) {
+    const box = $("suggestions");
+    box.replaceChildren();
+    for (const sg of items) {
+      const row = el("div", null, "row");
+      const b = el("button", "Apply");
+      b.type = "button";
+      b.disabled = !sg.verified;
+      b.addEventListener("click", async () => { await loadAll((await call("POST", "/api/apply", { changes: sg.changes })).scene); box.replaceChildren(); });
+      row.append(b, el("span", (sg.verified ? "" : "(not verified) ") + sg.text));
+      box.append(row);
+    }
   }
 
   async function main() {
