@@ -193,3 +193,37 @@ def test_server_refusals_and_escaping(page: Any, studio: Any) -> None:
     page.wait_for_function("window.studio.ready", timeout=180_000)
     assert page.locator("#path-select option").last.inner_text().endswith(name)
     assert page.locator("img").count() == 0 and page.evaluate("window.pwned") is None
+
+
+def test_jog_and_timeline(page: Any, studio: Any, artifacts: Path) -> None:
+    from robsim.studio.robotview import robot_pose
+
+    home = page.evaluate("window.studio.pose.tcp_W")
+    page.focus("#jog-1")
+    for _ in range(100):  # J1 +10 deg in 0.1 deg key steps
+        page.keyboard.press("ArrowRight")
+    joints = [float(v) for v in page.locator("#jog input").evaluate_all("els => els.map(e => e.value)")]
+    page.wait_for_function(f"(p => p && Math.abs(p.tcp_W[0] - {robot_pose(studio.session.cell, joints)['tcp_W'][0]}) "
+                           "< 1e-3)(window.studio.pose)", timeout=20_000)
+    want = robot_pose(studio.session.cell, joints)
+    assert page.evaluate("window.studio.pose.tcp_W") == pytest.approx(want["tcp_W"], abs=1e-3)
+    r_home, r_now = np.hypot(*home[:2]), np.hypot(*want["tcp_W"][:2])
+    assert r_now == pytest.approx(r_home, abs=1e-3)  # J1 turns the TCP about the base's z axis
+    turned = np.degrees(np.arctan2(want["tcp_W"][1], want["tcp_W"][0]) - np.arctan2(home[1], home[0]))
+    assert abs(turned) == pytest.approx(10.0, abs=1e-3)
+
+    page.click("#program")
+    page.wait_for_function("!document.getElementById('timeline').hidden", timeout=120_000)
+    assert "No program" not in page.locator("#out").inner_text()
+    page.focus("#time")
+    page.keyboard.press("End")
+    last = page.evaluate("document.getElementById('time').max")
+    page.wait_for_function(f"window.studio.frame === {last}")
+    page.evaluate("window.scrollTo(0, 0)")
+    box = page.locator("#gl").bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    n = page.evaluate("window.studio.draws")
+    page.mouse.wheel(0, 1200)  # zoom out to the whole cell
+    page.wait_for_function(f"window.studio.draws > {n}")
+    page.screenshot(path=str(artifacts / "studio_timeline.png"))
+    assert page.problems == []

@@ -66,12 +66,19 @@ _TEMPLATE = """<!doctype html>
   <div class="row"><select id="move-what" aria-label="what to move"></select></div>
   <div class="row" id="move-fields"></div>
   <div class="row"><button id="move" type="button">Apply</button></div>
+  <h2>Jog</h2><div id="jog"></div><div id="tcp" class="facts"></div>
+  <div class="row"><button id="home" type="button">Home</button></div>
   <h2>Program</h2>
   <div class="row"><select id="lang" aria-label="controller language"></select>
     <button id="program" type="button">Generate</button></div>
   <div id="suggestions"></div>
 </aside>
 </main>
+<div id="timeline" hidden>
+  <button id="play" type="button" aria-pressed="false">Play</button>
+  <div id="track"><input type="range" id="time" min="0" max="0" step="1" value="0" aria-label="time"><div id="marks"></div></div>
+  <span id="clock"></span>
+</div>
 <section id="text"><pre id="out"></pre></section>
 <script>
 @@js@@

@@ -102,11 +102,13 @@ def _plain(v: Any) -> Any:
 def run_job(cell_file: Path, cell: Any, lang: str | None) -> dict[str, Any]:
     """The whole job of ``cell`` (the studio's edited text, not the file on disk) as ``robsim run`` runs it.
 
-    Returns ``{"language", "status", "exit_code", "files" {name: text}, "problems", "suggestions"}``:
-    ``files`` is empty when the plan is not safe (``robsim run`` writes no program then either).
+    Returns ``{"language", "status", "exit_code", "files" {name: text}, "problems", "suggestions", "timeline"}``:
+    ``files`` is empty when the plan is not safe (``robsim run`` writes no program then either);
+    ``timeline`` is :func:`robsim.studio.robotview.timeline` (None when the job could not be timed).
     """
     from robsim import pipeline
     from robsim._output import OutputFolder
+    from robsim.studio.robotview import timeline
 
     with tempfile.TemporaryDirectory(prefix="robsim-studio-") as tmp:
         folder = OutputFolder(Path(tmp), [cell_file])
@@ -116,4 +118,5 @@ def run_job(cell_file: Path, cell: Any, lang: str | None) -> dict[str, Any]:
     return {"language": res.language, "status": summary["status"], "exit_code": res.exit_code,
             "files": dict(res.program_text), "problems": res.plan.problems(),
             "suggestions": _plain([s for p in summary.get("paths", []) for s in p.get("suggestions", [])]
-                                  + list(summary.get("suggestions", [])))}
+                                  + list(summary.get("suggestions", []))),
+            "timeline": timeline(cell, res.trajectory, res.collisions)}

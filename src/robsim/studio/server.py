@@ -13,9 +13,10 @@ API (JSON; lengths mm and angles deg, scene geometry m):
 - ``GET /`` the page; ``GET /api/scene`` the part (:func:`robsim.studio.geometry.part_scene`);
   ``GET /api/state`` paths, undo/redo depth, whether unsaved; ``GET /api/face?id=N``,
   ``/api/edge?id=N`` facts; ``GET /api/plan?path=N``; ``GET /api/point?path=N&k=K``;
-  ``GET /api/languages``; ``GET /api/program?lang=NAME``; ``GET /api/diff``.
-- ``POST /api/pick`` ``{origin, dir, free}`` (m, world); ``/api/selection`` ``{mode, face, edge, loop,
-  faces, edges}``; ``/api/paths`` ``{select, name?}``; ``/api/set`` ``{path, key, value}``;
+  ``GET /api/robot`` meshes, joints and home pose; ``GET /api/languages``; ``GET /api/program?lang=NAME`` (with
+  the timeline); ``GET /api/diff``.
+- ``POST /api/jog`` ``{joints}`` (deg); ``/api/pick`` ``{origin, dir, free}`` (m, world); ``/api/selection``
+  ``{mode, face, edge, loop, faces, edges}``; ``/api/paths`` ``{select, name?}``; ``/api/set`` ``{path, key, value}``;
   ``/api/move`` ``{what, xyz, rpy}``; ``/api/apply`` ``{changes}`` (a suggestion's); ``/api/undo``,
   ``/api/redo``; ``/api/save`` ``{diff}`` (the sha256
   of the diff the user was shown: a save writes only what was shown).
@@ -115,6 +116,10 @@ class StudioServer:
             return s.plan(_int(q, "path"))
         if route == "/api/point":
             return s.point(_int(q, "path"), _int(q, "k"))
+        if route == "/api/robot":
+            from robsim.studio.robotview import robot_scene
+
+            return robot_scene(s.cell)
         if route == "/api/languages":
             return s.languages()
         if route == "/api/program":
@@ -144,6 +149,10 @@ class StudioServer:
         if route == "/api/move":
             s.move(str(body.get("what")), xyz=body.get("xyz"), rpy=body.get("rpy"))
             return {"scene": self.scene()}
+        if route == "/api/jog":
+            from robsim.studio.robotview import robot_pose
+
+            return robot_pose(s.cell, body.get("joints"))
         if route == "/api/apply":
             s.apply(body.get("changes"))  # type: ignore[arg-type]
             return {"scene": self.scene()}

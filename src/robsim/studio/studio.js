@@ -157,6 +157,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
   let R, cam, picker, S = null, state = null, partMesh = null, edgeLines = null, freeLines = null;
   let idEdges = null, idFree = null, overlay = null, diffSha = null, currentPath = null, lastPoint = null;
   const pathItems = {}, cache = new Map();
+  let robot = null, timeline = null, playing = false;
 
   function mode() { return document.querySelector('input[name="mode"]:checked').value; }
 
@@ -198,6 +199,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     overlay.rgb = HOVER_RGB; overlay.count = 0;
     showFree();
     for (const k of Object.keys(pathItems)) delete pathItems[k];
+    if (robot) R.meshes.push(...robot.meshes);
   }
   function showFree() {
     const on = $("show-free").checked;
@@ -463,7 +465,95 @@ void main() { outColor = vec4(vC, 1.0); }`;
       $("out").textContent = names.length ? names.map((n) => `// ${n}\n${d.files[n]}`).join("\n")
         : `No program: the plan is ${d.status}.\n${d.problems.join("\n")}`;
       showSuggestions(d.suggestions);
+      setTimeline(d.timeline);
     });
+    $("time").addEventListener("input", () => showFrame(Number($("time").value)));
+    $("play").addEventListener("click", play);
+    $("home").addEventListener("click", () => {
+      robot.data.home.forEach((v, j) => { $(`jog-${j + 1}`).value = String(v); $(`jog-${j + 1}`).nextSibling.textContent = v.toFixed(1); });
+      jog();
+    });
+  }
+
+  // -- the robot: jog and timeline -------------------------------------------------------------
+  function placeRobot(X) {
+    for (const m of robot.meshes) m.model = X.slice(16 * m.link, 16 * m.link + 16);
+    draw();
+  }
+  function showPose(p) {
+    placeRobot(b64(p.X, Float32Array));
+    facts($("tcp"), [["TCP W mm", fmt(p.tcp_W)], ["rpy W deg", fmt(p.rpy_W)], ["config", JSON.stringify(p.config)],
+      ["limits", p.within_limits ? "within" : "OUTSIDE"]]);
+    api.pose = p;
+  }
+  let jogging = false, jogAgain = false;
+  async function jog() {
+    if (jogging) { jogAgain = true; return; }
+    jogging = true;
+    try {
+      const joints = Array.from(document.querySelectorAll("#jog input")).map((i) => Number(i.value));
+      showPose(await call("POST", "/api/jog", { joints }));
+    } finally {
+      jogging = false;
+      if (jogAgain) { jogAgain = false; jog(); }
+    }
+  }
+  function buildJog(d) {
+    const box = $("jog");
+    box.replaceChildren();
+    d.home.forEach((v, j) => {
+      const row = el("label"), inp = el("input"), val = el("span", v.toFixed(1), "v");
+      inp.type = "range"; inp.min = String(d.limits[j][0]); inp.max = String(d.limits[j][1]); inp.step = "0.1";
+      inp.value = String(v); inp.id = `jog-${j + 1}`;
+      inp.addEventListener("input", () => { val.textContent = Number(inp.value).toFixed(1); jog(); });
+      row.append(el("span", `J${j + 1}`, "k"), inp, val);
+      box.append(row);
+    });
+  }
+  async function loadRobot() {
+    const d = await call("GET", "/api/robot");
+    robot = { data: d, meshes: d.bodies.map((b) => R.addMesh(b64(b.V, Float32Array), b64(b.F, Int32Array), b.rgb, b.link)) };
+    buildJog(d);
+    showPose(d.pose);
+  }
+  function showFrame(k) {
+    const n = timeline.links * 16;
+    placeRobot(timeline.X.subarray(k * n, (k + 1) * n));
+    $("clock").textContent = `${timeline.t[k].toFixed(2)} / ${timeline.t[timeline.t.length - 1].toFixed(2)} s`;
+    api.frame = k;
+  }
+  function setTimeline(tl) {
+    timeline = tl && { ...tl, X: b64(tl.X, Float32Array) };
+    $("timeline").hidden = !timeline;
+    if (!timeline) return;
+    const slider = $("time"), end = timeline.t[timeline.t.length - 1] || 1, marks = $("marks");
+    slider.max = String(timeline.t.length - 1); slider.value = "0";
+    marks.replaceChildren(...timeline.events.map((e) => {
+      const m = el("i", null, e.kind);
+      m.style.left = `${(100 * e.t) / end}%`;
+      m.title = `${e.kind} at ${e.t.toFixed(2)} s: ${e.pair.join(" with ")} ${e.value_mm.toFixed(1)} mm`;
+      return m;
+    }));
+    showFrame(0);
+  }
+  function play() {
+    playing = !playing;
+    $("play").textContent = playing ? "Pause" : "Play";
+    $("play").setAttribute("aria-pressed", String(playing));
+    if (!playing) return;
+    let k = Number($("time").value), last = null;
+    const t0 = timeline.t[k];
+    const step = (ts) => {
+      if (!playing) return;
+      if (last === null) last = ts;
+      const t = t0 + (ts - last) / 1000;
+      while (k < timeline.t.length - 1 && timeline.t[k + 1] <= t) k++;
+      $("time").value = String(k);
+      showFrame(k);
+      if (k >= timeline.t.length - 1) { play(); return; }
+      requestAnimationFrame(step);
+    };
+    requestAnimationFrame(step);
   }
 
   function showSuggestions(items) {
@@ -497,6 +587,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     window.addEventListener("resize", draw);
     api.viewProj = () => ({ m: Array.from(R.VP), w: canvas.clientWidth, h: canvas.clientHeight });
     api.camera = () => ({ target: cam.target, dist: cam.dist, yaw: cam.yaw, pitch: cam.pitch });
+    await loadRobot();
     await loadAll(data);
     highlight(null);
     showHover(null);
