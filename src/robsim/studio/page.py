@@ -68,6 +68,9 @@ _TEMPLATE = """<!doctype html>
   <div class="row"><button id="move" type="button">Apply</button></div>
   <h2>Jog</h2><div id="jog"></div><div id="tcp" class="facts"></div>
   <div class="row"><button id="home" type="button">Home</button></div>
+  <div class="row" id="tcp-fields"></div>
+  <div class="row"><button id="tcp-go" type="button">Move TCP</button></div>
+  <div id="branches" class="facts"></div>
   <h2>Program</h2>
   <div class="row"><select id="lang" aria-label="controller language"></select>
     <button id="program" type="button">Generate</button></div>

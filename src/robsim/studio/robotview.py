@@ -16,7 +16,7 @@ import numpy as np
 
 from robsim.errors import InputError
 
-__all__ = ["robot_scene", "robot_pose", "timeline", "MAX_FRAMES"]
+__all__ = ["robot_scene", "robot_pose", "tcp_jog", "timeline", "MAX_FRAMES"]
 
 MAX_FRAMES = 1500
 """Most timeline frames sent to the page (the trajectory is resampled evenly in time)."""
@@ -76,6 +76,34 @@ def robot_pose(cell: Any, joints: Any) -> dict[str, Any]:
     return {"X": _b64(_gl(X_WL)), "tcp_W": [round(float(x) * 1000.0, 4) for x in X_WT[:3, 3]],
             "rpy_W": [round(math.degrees(float(a)), 4) for a in spatial.rpy_from_matrix(X_WT[:3, :3])],
             "config": cfg, "within_limits": bool(np.all(robot.within_limits(q)))}
+
+
+def tcp_jog(cell: Any, xyz: Any, rpy: Any, near: Any) -> dict[str, Any]:
+    """The robot with its TCP at ``xyz`` (mm) and ``rpy`` (deg) in the world, by the closed-form IK: every
+    branch's joints (deg; None where it has none within the limits) as ``branches``, the one nearest ``near``
+    (deg) as ``chosen`` and its pose (:func:`robot_pose`); ``chosen`` None and ``reason`` when no branch reaches."""
+    from robsim import spatial
+
+    robot = cell.robot
+    try:
+        p = np.asarray(xyz, dtype=float).reshape(3)
+        a = np.asarray(rpy, dtype=float).reshape(3)
+        v_near = np.asarray(near, dtype=float).reshape(robot.dof)
+    except (TypeError, ValueError):
+        raise InputError("a TCP jog needs xyz (3 mm), rpy (3 deg) and near (the joints, deg).") from None
+    if not (np.isfinite(p).all() and np.isfinite(a).all() and np.isfinite(v_near).all()):
+        raise InputError("a TCP jog's values must be finite.")
+    rev = _revolute(robot)
+    q_near = np.where(rev, np.radians(v_near), v_near / 1000.0)
+    X_WT = spatial.pose(spatial.matrix_from_rpy(np.radians(a)), p / 1000.0)
+    X_CF = spatial.invert(cell.X_WC) @ X_WT @ spatial.invert(cell.X_FT)
+    Q = np.asarray(robot.ik(X_CF, near=q_near))
+    ok = np.isfinite(Q).all(axis=1)
+    branches = [[round(float(x), 4) for x in _to_file(robot, q)] if good else None for q, good in zip(Q, ok, strict=True)]
+    if not ok.any():
+        return {"branches": branches, "chosen": None, "reason": "no IK branch reaches this pose within the joint limits"}
+    k = int(np.flatnonzero(ok)[np.argmin(np.linalg.norm(Q[ok] - q_near, axis=1))])
+    return {"branches": branches, "chosen": k, "reason": "", **robot_pose(cell, branches[k])}
 
 
 def timeline(cell: Any, trajectory: Any, check: Any) -> dict[str, Any] | None:

@@ -13,13 +13,14 @@ API (JSON; lengths mm and angles deg, scene geometry m):
 - ``GET /`` the page; ``GET /api/scene`` the part (:func:`robsim.studio.geometry.part_scene`);
   ``GET /api/state`` paths, undo/redo depth, whether unsaved; ``GET /api/face?id=N``,
   ``/api/edge?id=N`` facts; ``GET /api/plan?path=N``; ``GET /api/point?path=N&k=K``;
-  ``GET /api/robot`` meshes, joints and home pose; ``GET /api/languages``; ``GET /api/program?lang=NAME`` (with
-  the timeline); ``GET /api/diff``.
-- ``POST /api/jog`` ``{joints}`` (deg); ``/api/pick`` ``{origin, dir, free}`` (m, world); ``/api/selection``
-  ``{mode, face, edge, loop, faces, edges}``; ``/api/paths`` ``{select, name?}``; ``/api/set`` ``{path, key, value}``;
-  ``/api/move`` ``{what, xyz, rpy}``; ``/api/apply`` ``{changes}`` (a suggestion's); ``/api/undo``,
-  ``/api/redo``; ``/api/save`` ``{diff}`` (the sha256
-  of the diff the user was shown: a save writes only what was shown).
+  ``GET /api/robot`` meshes, joints and home pose; ``GET /api/languages``;
+  ``GET /api/program?lang=NAME`` (the whole job, with its timeline); ``GET /api/diff``.
+- ``POST /api/jog`` ``{joints}`` (deg); ``/api/tcp`` ``{xyz, rpy, near}`` (mm, deg: live IK);
+  ``/api/pick`` ``{origin, dir, free}`` (m, world); ``/api/selection`` ``{mode, face, edge, loop,
+  faces, edges}``; ``/api/paths`` ``{select, name?}``; ``/api/set`` ``{path, key, value}``;
+  ``/api/move`` ``{what, xyz, rpy}``; ``/api/apply`` ``{changes}`` (a suggestion's);
+  ``/api/undo``, ``/api/redo``; ``/api/save`` ``{diff}`` (the sha256 of the diff the user was
+  shown: a save writes only what was shown).
 """
 
 from __future__ import annotations
@@ -153,6 +154,10 @@ class StudioServer:
             from robsim.studio.robotview import robot_pose
 
             return robot_pose(s.cell, body.get("joints"))
+        if route == "/api/tcp":
+            from robsim.studio.robotview import tcp_jog
+
+            return tcp_jog(s.cell, body.get("xyz"), body.get("rpy"), body.get("near"))
         if route == "/api/apply":
             s.apply(body.get("changes"))  # type: ignore[arg-type]
             return {"scene": self.scene()}

@@ -469,6 +469,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     });
     $("time").addEventListener("input", () => showFrame(Number($("time").value)));
     $("play").addEventListener("click", play);
+    $("tcp-go").addEventListener("click", () => tcpGo().catch(() => {}));
     $("home").addEventListener("click", () => {
       robot.data.home.forEach((v, j) => { $(`jog-${j + 1}`).value = String(v); $(`jog-${j + 1}`).nextSibling.textContent = v.toFixed(1); });
       jog();
@@ -485,6 +486,25 @@ void main() { outColor = vec4(vC, 1.0); }`;
     facts($("tcp"), [["TCP W mm", fmt(p.tcp_W)], ["rpy W deg", fmt(p.rpy_W)], ["config", JSON.stringify(p.config)],
       ["limits", p.within_limits ? "within" : "OUTSIDE"]]);
     api.pose = p;
+  }
+  function showTcpFields(p) {
+    const box = $("tcp-fields");
+    if (box.childElementCount) return;
+    ["x", "y", "z", "roll", "pitch", "yaw"].forEach((n, i) => {
+      const inp = el("input"); inp.type = "number"; inp.step = "any"; inp.id = `tcp-${n}`; inp.title = n + (i < 3 ? " mm" : " deg");
+      inp.value = String(i < 3 ? p.tcp_W[i] : p.rpy_W[i - 3]);
+      box.append(inp);
+    });
+  }
+  async function tcpGo() {
+    const v = ["x", "y", "z", "roll", "pitch", "yaw"].map((n) => Number($(`tcp-${n}`).value));
+    const near = Array.from(document.querySelectorAll("#jog input")).map((i) => Number(i.value));
+    const d = await call("POST", "/api/tcp", { xyz: v.slice(0, 3), rpy: v.slice(3), near });
+    facts($("branches"), d.branches.map((q, k) => [`branch ${k}${k === d.chosen ? " (chosen)" : ""}`, q ? fmt(q) : "none"])
+      .concat(d.reason ? [["reason", d.reason]] : []));
+    if (d.chosen === null) return;
+    d.branches[d.chosen].forEach((x, j) => { $(`jog-${j + 1}`).value = String(x); $(`jog-${j + 1}`).nextSibling.textContent = x.toFixed(1); });
+    showPose(d);
   }
   let jogging = false, jogAgain = false;
   async function jog() {
@@ -515,6 +535,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     robot = { data: d, meshes: d.bodies.map((b) => R.addMesh(b64(b.V, Float32Array), b64(b.F, Int32Array), b.rgb, b.link)) };
     buildJog(d);
     showPose(d.pose);
+    showTcpFields(d.pose);
   }
   function showFrame(k) {
     const n = timeline.links * 16;
