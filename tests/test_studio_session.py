@@ -152,3 +152,25 @@ def test_starter_cell_and_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     assert "--allow-remote" in capsys.readouterr().err
     assert main(["studio", "--new", str(part)]) == 2
     assert "--robot" in capsys.readouterr().err
+
+
+def test_add_fixture(session: Session, cell_file: Path) -> None:
+    from robsim.studio.geometry import fixture_meshes
+
+    table = Path(__file__).resolve().parents[1] / "src" / "robsim" / "data" / "demo" / "table.stl"
+    os.symlink(table, cell_file.parent / "table.stl")
+    world = session.world
+    k = session.add_fixture("table.stl", name="table", xyz=[1100, 0, -500], rpy=[0, 0, 90])
+    assert k == 0 and session.cell.spec.fixtures[0].name == "table"
+    assert "  - name: table\n    file: table.stl\n    placement: {xyz: [1100, 0, -500], rpy: [0, 0, 90]}\n" in session.text
+    assert session.world is not world and "table" in " ".join(map(str, session.world.pairs))
+    V = np.frombuffer(__import__("base64").b64decode(fixture_meshes(session.cell)[0]["V"]), np.float32).reshape(-1, 3)
+    V0 = session.cell.fixture(0).mesh()[0]
+    assert np.allclose(V[:, 2], V0[:, 2] - 0.5, atol=1e-5)  # placed 500 mm down, turned about z
+    assert np.allclose(V[:, 0], 1.1 - V0[:, 1], atol=1e-5)
+    before = session.text
+    with pytest.raises(InputError, match="nothing.stl"):
+        session.add_fixture("nothing.stl")
+    assert session.text == before
+    session.move("fixture:0", xyz=[1100, 0, -600], rpy=[0, 0, 0])
+    assert session.cell.spec.fixtures[0].placement.xyz == (1100.0, 0.0, -600.0)

@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 
 FloatArray = NDArray[np.float64]
 
-__all__ = ["part_scene", "camera_for", "view_proj", "project", "eye"]
+__all__ = ["part_scene", "fixture_meshes", "camera_for", "view_proj", "project", "eye"]
 
 FOVY = 0.7
 """The page's vertical field of view, rad (as the report's renderer)."""
@@ -67,6 +67,17 @@ def part_scene(wp: Any, facts: dict[str, Any], X_WK: FloatArray) -> dict[str, An
         "edges": [{"id": e["id"], "kind": e["kind"], "faces": e["faces"], "loops": e["loops"], "free": e["free"]}
                   for e in facts["edges"]],
     }
+
+
+def fixture_meshes(cell: Any) -> list[dict[str, Any]]:
+    """The cell's fixtures as world-frame meshes (m) for display: ``name``, ``V`` float32, ``F`` int32 (base64)."""
+    out = []
+    for i, f in enumerate(cell.spec.fixtures):
+        V, F = cell.fixture(i).mesh()
+        X_WF = f.placement.matrix()
+        out.append({"name": f.name, "V": _b64((V @ X_WF[:3, :3].T + X_WF[:3, 3]).astype(np.float32)),
+                    "F": _b64(np.asarray(F).astype(np.int32))})
+    return out
 
 
 def camera_for(lo: FloatArray, hi: FloatArray) -> dict[str, Any]:

@@ -66,6 +66,8 @@ _TEMPLATE = """<!doctype html>
   <div class="row"><select id="move-what" aria-label="what to move"></select></div>
   <div class="row" id="move-fields"></div>
   <div class="row"><button id="move" type="button">Apply</button></div>
+  <div class="row"><input id="fixture-file" placeholder="fixture file (relative to the cell)" aria-label="fixture file">
+    <button id="add-fixture" type="button">Add fixture</button></div>
   <h2>Jog</h2><div id="jog"></div><div id="tcp" class="facts"></div>
   <div class="row"><button id="home" type="button">Home</button></div>
   <div class="row" id="tcp-fields"></div>

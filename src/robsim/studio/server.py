@@ -18,7 +18,8 @@ API (JSON; lengths mm and angles deg, scene geometry m):
 - ``POST /api/jog`` ``{joints}`` (deg); ``/api/tcp`` ``{xyz, rpy, near}`` (mm, deg: live IK);
   ``/api/pick`` ``{origin, dir, free}`` (m, world); ``/api/selection`` ``{mode, face, edge, loop,
   faces, edges}``; ``/api/paths`` ``{select, name?}``; ``/api/set`` ``{path, key, value}``;
-  ``/api/move`` ``{what, xyz, rpy}``; ``/api/apply`` ``{changes}`` (a suggestion's);
+  ``/api/move`` ``{what, xyz, rpy}``; ``/api/fixtures`` ``{file, name?, xyz?, rpy?}``;
+  ``/api/apply`` ``{changes}`` (a suggestion's);
   ``/api/undo``, ``/api/redo``; ``/api/save`` ``{diff}`` (the sha256 of the diff the user was
   shown: a save writes only what was shown).
 """
@@ -87,10 +88,10 @@ class StudioServer:
     # -- the API, one method per route ---------------------------------------------------------------
 
     def scene(self) -> dict[str, Any]:
-        from robsim.studio.geometry import part_scene
+        from robsim.studio.geometry import fixture_meshes, part_scene
 
         s = self.session
-        return {**part_scene(s.workpiece, s._facts, s.X_WK), "state": self.state()}
+        return {**part_scene(s.workpiece, s._facts, s.X_WK), "fixtures": fixture_meshes(s.cell), "state": self.state()}
 
     def state(self) -> dict[str, Any]:
         s = self.session
@@ -158,6 +159,10 @@ class StudioServer:
             from robsim.studio.robotview import tcp_jog
 
             return tcp_jog(s.cell, body.get("xyz"), body.get("rpy"), body.get("near"))
+        if route == "/api/fixtures":
+            xyz, rpy = body.get("xyz", [0, 0, 0]), body.get("rpy", [0, 0, 0])
+            s.add_fixture(body.get("file"), name=body.get("name"), xyz=xyz, rpy=rpy)  # type: ignore[arg-type]
+            return {"scene": self.scene()}
         if route == "/api/apply":
             s.apply(body.get("changes"))  # type: ignore[arg-type]
             return {"scene": self.scene()}

@@ -263,6 +263,22 @@ class Session:
             raise InputError(f"path {key} {value!r} must be a finite number.")
         return _num(value)
 
+    def add_fixture(self, file: str, *, name: str | None = None, xyz: Any = (0, 0, 0), rpy: Any = (0, 0, 0)) -> int:
+        """Append a fixture (a CAD or mesh file, relative to the cell file's folder, placed at ``xyz`` mm and
+        ``rpy`` deg in the world) to ``fixtures:``; its index. The file is read at once (InputError when it
+        cannot be: nothing changes then), and the collision world is rebuilt with it."""
+        from robsim.studio.yamllist import append_yaml_item
+
+        if not isinstance(file, str) or not file.strip():
+            raise InputError(f"a fixture needs a file name, not {file!r}.")
+        if name is not None and not isinstance(name, str):
+            raise InputError(f"a fixture name must be text, not {name!r}.")
+        n = len(self.cell.spec.fixtures)
+        item = {"name": name or f"fixture{n + 1}", "file": file,
+                "placement": {"xyz": self._vec3(list(xyz), "xyz"), "rpy": self._vec3(list(rpy), "rpy")}}
+        self._edit(append_yaml_item(self.text, "fixtures", item, source_name=str(self.path)))  # the world reads it
+        return n
+
     def move(self, what: str, *, xyz: Any, rpy: Any) -> None:
         """Place the work object (its user frame), the robot base, the workpiece or ``fixture:N`` at
         ``xyz`` (mm) and ``rpy`` (deg) in its parent frame (the cell file's Frame)."""

@@ -200,6 +200,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     showFree();
     for (const k of Object.keys(pathItems)) delete pathItems[k];
     if (robot) R.meshes.push(...robot.meshes);
+    for (const f of S.fixtures) R.addMesh(b64(f.V, Float32Array), b64(f.F, Int32Array), [0.6, 0.52, 0.42], -1);
   }
   function showFree() {
     const on = $("show-free").checked;
@@ -444,6 +445,10 @@ void main() { outColor = vec4(vC, 1.0); }`;
     $("move").addEventListener("click", async () => {
       const v = ["x", "y", "z", "roll", "pitch", "yaw"].map((n) => Number($(`move-${n}`).value));
       const d = await call("POST", "/api/move", { what: $("move-what").value, xyz: v.slice(0, 3), rpy: v.slice(3) });
+      await loadAll(d.scene);
+    });
+    $("add-fixture").addEventListener("click", async () => {
+      const d = await call("POST", "/api/fixtures", { file: $("fixture-file").value.trim() });
       await loadAll(d.scene);
     });
     for (const what of ["undo", "redo"]) $(what).addEventListener("click", async () => loadAll((await call("POST", `/api/${what}`)).scene));
