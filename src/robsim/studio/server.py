@@ -145,9 +145,9 @@ class StudioServer:
             i = s.add_path(body.get("select"), name=name)  # type: ignore[arg-type]
             return {"index": i, "plan": s.plan(i), "state": self.state()}
         if route == "/api/set":
-            i = body.get("path")
-            s.set_param(i, str(body.get("key")), body.get("value"))  # type: ignore[arg-type]
-            return {"plan": s.plan(i), "state": self.state()}  # type: ignore[arg-type]
+            index: Any = body.get("path")
+            s.set_param(index, str(body.get("key")), body.get("value"))
+            return {"plan": s.plan(index), "state": self.state()}
         if route == "/api/move":
             s.move(str(body.get("what")), xyz=body.get("xyz"), rpy=body.get("rpy"))
             return {"scene": self.scene()}

@@ -149,6 +149,8 @@ class Session:
         from robsim.cad import topology
 
         p_W, d_W = topology.pick_args(origin_W, direction_W)
+        if d_W is None:
+            raise InputError("a pick in the studio is a ray: give its direction.")
         X_KW = spatial.invert(self.X_WK)
         res = topology.pick(self.workpiece, X_KW[:3, :3] @ p_W + X_KW[:3, 3], X_KW[:3, :3] @ d_W, free=free)
         hit = res.get("hit")
