@@ -227,3 +227,26 @@ def test_jog_and_timeline(page: Any, studio: Any, artifacts: Path) -> None:
     page.wait_for_function(f"window.studio.draws > {n}")
     page.screenshot(path=str(artifacts / "studio_timeline.png"))
     assert page.problems == []
+
+
+def test_cli_serves_until_interrupted(tmp_path: Path) -> None:
+    import signal
+    import subprocess
+    import sys
+
+    shutil.copy(STUDIO / "cell.yaml", tmp_path / "cell.yaml")
+    os.symlink(PART, tmp_path / PART.name)
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")}
+    proc = subprocess.Popen([sys.executable, "-m", "robsim.cli", "studio", str(tmp_path / "cell.yaml"), "--port", "0"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        line = proc.stdout.readline()  # "RobSim Studio on http://127.0.0.1:PORT (...)" once the part is loaded
+        assert line.startswith("RobSim Studio on http://127.0.0.1:"), (line, proc.stderr.read() if proc.poll() else "")
+        url = line.split()[3]
+        with urllib.request.urlopen(url + "/api/state", timeout=60) as r:
+            state = json.loads(r.read())
+        assert [p["name"] for p in state["paths"]] == ["inner_loop"] and state["unsaved"] is False
+    finally:
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait(timeout=30) == 0
+    assert (tmp_path / "cell.yaml").read_text() == (STUDIO / "cell.yaml").read_text()  # nothing written
