@@ -147,6 +147,16 @@ def test_modes_and_points(page: Any, studio: Any, artifacts: Path) -> None:
     page.click('input[name="mode"][value="edge"]')
     _hover(page, x, y, "(h => h && h.edge === 270)(window.studio.hover)")
     assert "51.962" in page.locator("#hover").inner_text()  # the edge's length, mm
+    page.mouse.click(x, y)
+    page.wait_for_function("window.studio.selection && window.studio.selection.select.edges.join() === '270'")
+    e2 = s.edge(269)
+    x2, y2 = _on_screen(page, studio, (np.array(e2["start_W"]) + np.array(e2["end_W"])) / 2000.0)
+    _hover(page, x2, y2, "(h => h && h.edge === 269)(window.studio.hover)")
+    page.keyboard.down("Shift")
+    page.mouse.click(x2, y2)
+    page.keyboard.up("Shift")
+    page.wait_for_function("window.studio.selection.select.edges.join() === '270,269'")
+    assert page.locator("#selection").inner_text().count("103.923") == 1  # two 51.962 mm sides
 
     plan = s.plan(1)
     P = np.reshape(plan["P"], (-1, 3))
@@ -229,24 +239,27 @@ def test_jog_and_timeline(page: Any, studio: Any, artifacts: Path) -> None:
     assert page.problems == []
 
 
-def test_cli_serves_until_interrupted(tmp_path: Path) -> None:
+def test_cli_new_serves_until_interrupted(tmp_path: Path) -> None:
     import signal
     import subprocess
     import sys
 
-    shutil.copy(STUDIO / "cell.yaml", tmp_path / "cell.yaml")
-    os.symlink(PART, tmp_path / PART.name)
+    part = tmp_path / "ftc_11.stp"  # the smallest NIST part: the command's own load stays short
+    os.symlink(DATA / "nist" / "nist_ftc_11_asme1_rb.stp", part)
     env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")}
-    proc = subprocess.Popen([sys.executable, "-m", "robsim.cli", "studio", str(tmp_path / "cell.yaml"), "--port", "0"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    proc = subprocess.Popen([sys.executable, "-m", "robsim.cli", "studio", "--new", str(part), "--robot", "kuka_kr16_2",
+                             "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     try:
+        wrote = proc.stdout.readline()
         line = proc.stdout.readline()  # "RobSim Studio on http://127.0.0.1:PORT (...)" once the part is loaded
-        assert line.startswith("RobSim Studio on http://127.0.0.1:"), (line, proc.stderr.read() if proc.poll() else "")
+        assert line.startswith("RobSim Studio on http://127.0.0.1:"), (wrote, line, proc.stderr.read() if proc.poll() else "")
+        assert wrote.strip() == f"wrote the starter cell {tmp_path / 'ftc_11.cell.yaml'}"
         url = line.split()[3]
         with urllib.request.urlopen(url + "/api/state", timeout=60) as r:
             state = json.loads(r.read())
-        assert [p["name"] for p in state["paths"]] == ["inner_loop"] and state["unsaved"] is False
+        assert state["paths"] == [] and state["unsaved"] is False and state["file"].endswith("ftc_11.cell.yaml")
+        with urllib.request.urlopen(url + "/api/face?id=0", timeout=60) as r:
+            assert json.loads(r.read())["id"] == 0
     finally:
         proc.send_signal(signal.SIGINT)
         assert proc.wait(timeout=30) == 0
-    assert (tmp_path / "cell.yaml").read_text() == (STUDIO / "cell.yaml").read_text()  # nothing written

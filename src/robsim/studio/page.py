@@ -53,7 +53,7 @@ _TEMPLATE = """<!doctype html>
     <label><input type="radio" name="mode" value="shared"> shared edge</label>
     <label><input type="checkbox" id="show-free"> free wires</label>
   </div>
-  <div id="hint">hover: highlight &middot; click: select &middot; drag: orbit &middot; right-drag: pan &middot; wheel: zoom</div>
+  <div id="hint">hover: highlight &middot; click: select (shift-click: add an edge) &middot; drag: orbit &middot; right-drag: pan &middot; wheel: zoom</div>
 </section>
 <aside id="panel">
   <h2>Under the cursor</h2><div id="hover" class="facts"></div><div id="point" class="facts"></div>

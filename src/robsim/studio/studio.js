@@ -315,9 +315,15 @@ void main() { outColor = vec4(vC, 1.0); }`;
     highlight(item);
     showHover(item).catch(() => {});
   }
-  async function select(item) {
+  // shift-click in edge mode adds the edge to the selection (or takes it out again)
+  async function select(item, extend) {
     if (!item) return;
     const body = { mode: item.kind, face: item.face, edge: item.edge, loop: item.loop };
+    if (item.kind === "edge" && extend && api.selection && api.selection.mode === "edge") {
+      const ids = api.selection.edges.filter((e) => e !== item.edge);
+      body.edges = ids.length === api.selection.edges.length ? [...ids, item.edge] : ids;
+      if (!body.edges.length) return;
+    }
     const d = await call("POST", "/api/selection", body);
     api.selection = d;
     hl.selFace = item.kind === "face" ? item.face : null;
@@ -419,7 +425,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     let down = null;
     canvas.addEventListener("pointerdown", (e) => { down = { x: e.clientX, y: e.clientY }; });
     canvas.addEventListener("pointerup", (e) => {
-      if (down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4 && e.button === 0) select(api.hover).catch(() => {});
+      if (down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4 && e.button === 0) select(api.hover, e.shiftKey).catch(() => {});
       down = null;
     });
     canvas.addEventListener("pointermove", (e) => {
