@@ -169,6 +169,33 @@ def test_modes_and_points(page: Any, studio: Any, artifacts: Path) -> None:
     assert page.problems == []
 
 
+def test_gizmo_drag_moves_the_work_object(page: Any, studio: Any, artifacts: Path) -> None:
+    s = studio.session
+    page.click("#show-gizmo")
+    cam = geo.camera_for(*_box(studio))
+    o = np.array(s.cell.spec.work_object.user_frame.xyz) / 1000.0
+    L = 0.12 * cam["dist"]
+    grab = _on_screen(page, studio, o + [0.7 * L, 0.0, 0.0])  # on the x arrow
+    s0, s1 = (np.array(_on_screen(page, studio, p)) for p in (o, o + [L, 0.0, 0.0]))
+    to = np.array(grab) + 40.0 * (s1 - s0) / np.linalg.norm(s1 - s0) + [0.0, 6.0]  # 40 px along the arrow, 6 px off
+    v, m = s1 - s0, to - grab
+    want_mm = 1000.0 * (o[0] + float(m @ v / (v @ v)) * L)  # the page's rule: the drag projected on the arrow
+    n = page.evaluate("window.studio.moved || 0")
+    page.mouse.move(*grab)
+    page.mouse.down()
+    page.mouse.move(*to, steps=4)
+    page.screenshot(path=str(artifacts / "studio_gizmo.png"))
+    page.mouse.up()
+    page.wait_for_function(f"(window.studio.moved || 0) > {n}", timeout=60_000)
+    x, y, z = s.cell.spec.work_object.user_frame.xyz
+    assert x == pytest.approx(want_mm, abs=0.15) and x > 1100 + 10 and (y, z) == (0.0, 300.0)
+    assert s.cell.X_WK[0, 3] == pytest.approx(x / 1000.0)
+    assert f"user_frame: {{xyz: [{x:g}, 0, 300], rpy: [0, 0, 0]}}" in s.text
+    assert s.undo() and s.cell.spec.work_object.user_frame.xyz == (1100.0, 0.0, 300.0)
+    page.click("#show-gizmo")  # off again: the arrows would sit over the part
+    assert page.problems == []
+
+
 def _request(studio: Any, path: str, body: Any = None, headers: dict[str, str] | None = None) -> tuple[int, Any]:
     data = None if body is None else (body if isinstance(body, bytes) else json.dumps(body).encode())
     h = {"Content-Type": "application/json"} if body is not None else {}

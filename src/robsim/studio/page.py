@@ -53,7 +53,8 @@ _TEMPLATE = """<!doctype html>
     <label><input type="radio" name="mode" value="shared"> shared edge</label>
     <label><input type="checkbox" id="show-free"> free wires</label>
   </div>
-  <div id="hint">hover: highlight &middot; click: select (shift-click: add an edge) &middot; drag: orbit &middot; right-drag: pan &middot; wheel: zoom</div>
+  <div id="hint">hover: highlight &middot; click: select (shift-click: add an edge) &middot; drag: orbit
+    &middot; right-drag: pan &middot; wheel: zoom</div>
 </section>
 <aside id="panel">
   <h2>Under the cursor</h2><div id="hover" class="facts"></div><div id="point" class="facts"></div>
@@ -65,7 +66,8 @@ _TEMPLATE = """<!doctype html>
   <h2>Place</h2>
   <div class="row"><select id="move-what" aria-label="what to move"></select></div>
   <div class="row" id="move-fields"></div>
-  <div class="row"><button id="move" type="button">Apply</button></div>
+  <div class="row"><button id="move" type="button">Apply</button>
+    <label><input type="checkbox" id="show-gizmo"> arrows to drag</label></div>
   <div class="row"><input id="fixture-file" placeholder="fixture file (relative to the cell)" aria-label="fixture file">
     <button id="add-fixture" type="button">Add fixture</button></div>
   <h2>Jog</h2><div id="jog"></div><div id="tcp" class="facts"></div>

@@ -54,6 +54,7 @@ void main() {
 precision highp float;
 in vec3 vC; out vec4 outColor;
 void main() { outColor = vec4(vC, 1.0); }`;
+  const GIZMO = 250;  // id types 250..252: the move gizmo's x, y, z arrows
   const code = (type, id) => [(id & 255) / 255, ((id >> 8) & 255) / 255, type / 255];
 
   // Two id targets: layer 0 holds the faces and edges, layer 1 the faces (for depth) and the path points, so
@@ -118,7 +119,9 @@ void main() { outColor = vec4(vC, 1.0); }`;
           gl.uniform1f(this.prog.u.uPointSize, it.size);
           gl.uniform1f(this.prog.u.uLift, it.lift);
           gl.bindVertexArray(it.vao);
+          if (it.always) gl.depthFunc(gl.ALWAYS);
           gl.drawArrays(it.mode, 0, it.count);
+          if (it.always) gl.depthFunc(gl.LESS);
         }
       });
       gl.bindVertexArray(null);
@@ -138,7 +141,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
       this.render();
       const dpr = this.R.canvas.width / this.R.canvas.clientWidth, r = Math.ceil(PICK_PX * dpr), n = 2 * r + 1;
       const px = Math.round(x * dpr), py = this.h - 1 - Math.round(y * dpr);
-      const out = { face: null, edge: null, point: null }, best = { edge: Infinity, point: Infinity };
+      const out = { face: null, edge: null, point: null, gizmo: null }, best = { edge: Infinity, point: Infinity, gizmo: Infinity };
       for (const layer of [0, 1]) {
         const buf = this.read(layer, px, py, r);
         for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
@@ -146,6 +149,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
           if (!buf[o + 3] || type === 0) continue;
           if (layer === 0 && i === r && j === r && type === 1) out.face = id;
           if (layer === 0 && type === 2 && d < best.edge) { best.edge = d; out.edge = id; }
+          if (layer === 0 && type >= GIZMO && d < best.gizmo) { best.gizmo = d; out.gizmo = type - GIZMO; }
           if (layer === 1 && type >= 3 && d < best.point) { best.point = d; out.point = { path: type - 3, k: id }; }
         }
       }
@@ -157,7 +161,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
   let R, cam, picker, S = null, state = null, partMesh = null, edgeLines = null, freeLines = null;
   let idEdges = null, idFree = null, overlay = null, diffSha = null, currentPath = null, lastPoint = null;
   const pathItems = {}, cache = new Map();
-  let robot = null, timeline = null, playing = false;
+  let robot = null, timeline = null, playing = false, gizmo = null, gdrag = null;
 
   function mode() { return document.querySelector('input[name="mode"]:checked').value; }
 
@@ -200,6 +204,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     showFree();
     for (const k of Object.keys(pathItems)) delete pathItems[k];
     if (robot) R.meshes.push(...robot.meshes);
+    gizmo = null;
     for (const f of S.fixtures) R.addMesh(b64(f.V, Float32Array), b64(f.F, Int32Array), [0.6, 0.52, 0.42], -1);
   }
   function showFree() {
@@ -209,8 +214,8 @@ void main() { outColor = vec4(vC, 1.0); }`;
 
   // -- drawing ---------------------------------------------------------------------------------
   let hl = { face: null, edges: [], selFace: null, selEdges: [] };
-  function setOverlay(ids) {
-    const gl = R.gl, P = edgeRuns(ids);
+  function setOverlay(P) {
+    const gl = R.gl;
     gl.bindBuffer(gl.ARRAY_BUFFER, overlay.buffers.aPos); gl.bufferData(gl.ARRAY_BUFFER, P, gl.DYNAMIC_DRAW);
     gl.bindBuffer(gl.ARRAY_BUFFER, overlay.buffers.aCol); gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(P.length), gl.DYNAMIC_DRAW);
     overlay.count = P.length / 3;
@@ -228,7 +233,10 @@ void main() { outColor = vec4(vC, 1.0); }`;
   }
   function drawEdges(ids, rgb) {
     if (!ids.length) return;
-    setOverlay(ids);
+    drawThick(edgeRuns(ids), rgb, false);
+  }
+  function drawThick(P, rgb, always) {
+    setOverlay(P);
     const gl = R.gl, p = picker.prog, px = 2 / R.canvas.width, py = 2 / R.canvas.height;
     gl.useProgram(p.p);
     gl.uniformMatrix4fv(p.u.uViewProj, false, R.VP);
@@ -237,10 +245,12 @@ void main() { outColor = vec4(vC, 1.0); }`;
     gl.bindVertexArray(overlay.vao);
     gl.disableVertexAttribArray(gl.getAttribLocation(p.p, "aCol"));
     gl.vertexAttrib3fv(gl.getAttribLocation(p.p, "aCol"), rgb);
+    if (always) gl.depthFunc(gl.ALWAYS);
     for (const [dx, dy] of [[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1]]) {
       gl.uniform2f(p.u.uOffset, dx * px, dy * py);
       gl.drawArrays(gl.LINES, 0, overlay.count);
     }
+    gl.depthFunc(gl.LESS);
     gl.enableVertexAttribArray(gl.getAttribLocation(p.p, "aCol"));
     gl.bindVertexArray(null);
   }
@@ -251,6 +261,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     if (hl.face !== null) drawFace(hl.face, HOVER_RGB);
     drawEdges(hl.selEdges, SELECT_RGB);
     drawEdges(hl.edges, HOVER_RGB);
+    if (gizmo && gizmo.id.visible) for (let a = 0; a < 3; a++) drawThick(gizmo.P.subarray(6 * a, 6 * a + 6), AXIS_RGB[a], true);
     picker.dirty = true;
     api.draws++;
   }
@@ -400,6 +411,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     what.replaceChildren(...Object.keys(st.placed).map((k) => { const o = el("option", k); o.value = k; return o; }));
     if (keep in st.placed) what.value = keep;
     showMove();
+    updateGizmo();
     showParams();
     diffSha = null; $("save").disabled = true;
   }
@@ -447,7 +459,10 @@ void main() { outColor = vec4(vC, 1.0); }`;
       showParams();
       showPlan(await call("GET", `/api/plan?path=${currentPath}`));
     });
-    $("move-what").addEventListener("change", showMove);
+    for (const id of ["move-what", "show-gizmo"]) $(id).addEventListener("change", () => { showMove(); updateGizmo(); draw(); });
+    $("stage").addEventListener("pointerdown", gizmoDown, true);  // before the camera: a grabbed arrow does not orbit
+    window.addEventListener("pointermove", gizmoMove);
+    window.addEventListener("pointerup", () => gizmoUp().catch(() => {}));
     $("move").addEventListener("click", async () => {
       const v = ["x", "y", "z", "roll", "pitch", "yaw"].map((n) => Number($(`move-${n}`).value));
       const d = await call("POST", "/api/move", { what: $("move-what").value, xyz: v.slice(0, 3), rpy: v.slice(3) });
@@ -485,6 +500,59 @@ void main() { outColor = vec4(vC, 1.0); }`;
       robot.data.home.forEach((v, j) => { $(`jog-${j + 1}`).value = String(v); $(`jog-${j + 1}`).nextSibling.textContent = v.toFixed(1); });
       jog();
     });
+  }
+
+  // -- the move gizmo: three arrows at the origin of what the Place box moves; drag one along its world axis
+  const AXIS_RGB = [[0.9, 0.15, 0.1], [0.1, 0.7, 0.2], [0.1, 0.25, 0.95]];
+  function gizmoOrigin() {
+    const p = state && state.placed[$("move-what").value];
+    return p ? p.xyz.map((v) => v / 1000) : null;
+  }
+  function updateGizmo() {
+    const o = gdrag ? gdrag.now : gizmoOrigin();
+    if (!o || !$("show-gizmo").checked) { if (gizmo) gizmo.id.visible = false; return; }
+    const L = 0.12 * cam.dist, P = new Float32Array(18), C = new Float32Array(18);
+    for (let a = 0; a < 3; a++) {
+      const t = o.slice(); t[a] += L;
+      P.set(o, 6 * a); P.set(t, 6 * a + 3);
+      C.set(code(GIZMO + a, 0), 6 * a); C.set(code(GIZMO + a, 0), 6 * a + 3);
+    }
+    if (!gizmo) { gizmo = { id: picker.add(P, C, R.gl.LINES, 1, 0, [0]) }; gizmo.id.always = true; }
+    const gl = R.gl;
+    gl.bindBuffer(gl.ARRAY_BUFFER, gizmo.id.buffers.aPos); gl.bufferData(gl.ARRAY_BUFFER, P, gl.DYNAMIC_DRAW);
+    gizmo.P = P; gizmo.L = L; gizmo.id.visible = true; picker.dirty = true;
+  }
+  function screenOf(p) {
+    const V = R.VP, c = [0, 1, 2, 3].map((r) => V[r] * p[0] + V[4 + r] * p[1] + V[8 + r] * p[2] + V[12 + r]);
+    return [(c[0] / c[3] + 1) / 2 * R.canvas.clientWidth, (1 - c[1] / c[3]) / 2 * R.canvas.clientHeight];
+  }
+  function gizmoDown(e) {
+    if (e.button !== 0 || !gizmo || !gizmo.id.visible) return;
+    const b = R.canvas.getBoundingClientRect(), h = picker.at(e.clientX - b.left, e.clientY - b.top);
+    if (h.gizmo === null) return;
+    e.stopPropagation();
+    const o = gizmoOrigin(), t = o.slice();
+    t[h.gizmo] += gizmo.L;
+    const s0 = screenOf(o), s1 = screenOf(t);
+    gdrag = { axis: h.gizmo, start: o, now: o.slice(), x: e.clientX, y: e.clientY, v: [s1[0] - s0[0], s1[1] - s0[1]], L: gizmo.L };
+  }
+  function gizmoMove(e) {
+    if (!gdrag) return;
+    const g = gdrag, m = [e.clientX - g.x, e.clientY - g.y], vv = g.v[0] * g.v[0] + g.v[1] * g.v[1] || 1;
+    g.now = g.start.slice();
+    g.now[g.axis] += ((m[0] * g.v[0] + m[1] * g.v[1]) / vv) * g.L;
+    ["x", "y", "z"].forEach((n, i) => { $(`move-${n}`).value = String(Math.round(g.now[i] * 1e4) / 10); });
+    updateGizmo();
+    draw();
+  }
+  async function gizmoUp() {
+    if (!gdrag) return;
+    const g = gdrag;
+    gdrag = null;
+    const p = state.placed[$("move-what").value];
+    const d = await call("POST", "/api/move", { what: $("move-what").value, xyz: g.now.map((v) => Math.round(v * 1e4) / 10), rpy: p.rpy });
+    await loadAll(d.scene);
+    api.moved = (api.moved || 0) + 1;
   }
 
   // -- the robot: jog and timeline -------------------------------------------------------------
