@@ -109,7 +109,7 @@ def test_hover_select_add_tilt_save(page: Any, studio: Any, artifacts: Path) -> 
     page.screenshot(path=str(artifacts / "studio_face.png"))
 
     page.mouse.click(x, y)
-    page.wait_for_function("window.studio.selection && window.studio.selection.select.face === 67")
+    page.wait_for_function("(s => s && s.mode === 'face' && s.select.face === 67)(window.studio.selection)")
     assert '{"face":67}' in page.locator("#selection").inner_text()
 
     page.fill("#path-name", "hexagon")
@@ -142,20 +142,20 @@ def test_modes_and_points(page: Any, studio: Any, artifacts: Path) -> None:
         page.click(f'input[name="mode"][value="{mode}"]')
         _hover(page, x, y, f"(h => h && {test})(window.studio.hover)")
         page.screenshot(path=str(artifacts / f"studio_{mode}.png"))
-    hover = page.locator("#hover").inner_text()
-    assert "loop" in hover and "face" in hover
+    page.wait_for_function("(t => t.includes('loop') && t.includes('(outer)'))(document.getElementById('hover').textContent)")
     page.click('input[name="mode"][value="edge"]')
     _hover(page, x, y, "(h => h && h.edge === 270)(window.studio.hover)")
-    assert "51.962" in page.locator("#hover").inner_text()  # the edge's length, mm
+    page.wait_for_function("document.getElementById('hover').textContent.includes('51.962')")  # its length, mm
     page.mouse.click(x, y)
-    page.wait_for_function("window.studio.selection && window.studio.selection.select.edges.join() === '270'")
+    page.wait_for_function("(s => s && s.mode === 'edge' && s.edges.join() === '270')(window.studio.selection)")
     e2 = s.edge(269)
     x2, y2 = _on_screen(page, studio, (np.array(e2["start_W"]) + np.array(e2["end_W"])) / 2000.0)
     _hover(page, x2, y2, "(h => h && h.edge === 269)(window.studio.hover)")
     page.keyboard.down("Shift")
     page.mouse.click(x2, y2)
     page.keyboard.up("Shift")
-    page.wait_for_function("window.studio.selection.select.edges.join() === '270,269'")
+    page.wait_for_function("(s => s && s.mode === 'edge' && s.edges.join() === '270,269')(window.studio.selection)")
+    assert page.evaluate("window.studio.selection.select") == {"edges": [270, 269]}
     assert page.locator("#selection").inner_text().count("103.923") == 1  # two 51.962 mm sides
 
     plan = s.plan(1)
