@@ -143,6 +143,16 @@ def test_modes_and_points(page: Any, studio: Any, artifacts: Path) -> None:
         _hover(page, x, y, f"(h => h && {test})(window.studio.hover)")
         page.screenshot(path=str(artifacts / f"studio_{mode}.png"))
     page.wait_for_function("(t => t.includes('loop') && t.includes('(outer)'))(document.getElementById('hover').textContent)")
+    # a chain goes on through tangent edges only: the hexagon's side alone, the slot's 8 lines and arcs all
+    from robsim.cad.topology import edge_polyline
+
+    page.click('input[name="mode"][value="chain"]')
+    _hover(page, x, y, "(h => h && h.edge === 270 && window.studio.hl.join() === '270')(window.studio.hover)")
+    P = edge_polyline(s.workpiece.edges[39])
+    cx, cy = _on_screen(page, studio, s.X_WK[:3, :3] @ P[len(P) // 2] + s.X_WK[:3, 3])
+    _hover(page, cx, cy, "(h => h && h.edge === 39 && window.studio.hl.length === 8)(window.studio.hover)")
+    page.screenshot(path=str(artifacts / "studio_chain_slot.png"))
+    assert page.evaluate("window.studio.hl") == s.selection("chain", edge=39)["edges"]
     page.click('input[name="mode"][value="edge"]')
     _hover(page, x, y, "(h => h && h.edge === 270)(window.studio.hover)")
     page.wait_for_function("document.getElementById('hover').textContent.includes('51.962')")  # its length, mm

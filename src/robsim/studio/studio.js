@@ -263,6 +263,7 @@ void main() { outColor = vec4(vC, 1.0); }`;
     drawEdges(hl.edges, HOVER_RGB);
     if (gizmo && gizmo.id.visible) for (let a = 0; a < 3; a++) drawThick(gizmo.P.subarray(6 * a, 6 * a + 6), AXIS_RGB[a], true);
     picker.dirty = true;
+    api.hl = hl.edges;
     api.draws++;
   }
 
@@ -292,6 +293,11 @@ void main() { outColor = vec4(vC, 1.0); }`;
     else if (item && item.kind === "face_loop") hl.edges = S.faces[item.face].loops[item.loop];
     else if (item) hl.edges = [item.edge];
     draw();
+    if (item && item.kind === "chain") {  // the chain is the server's walk: asked once per edge
+      const key = "chain" + item.edge;
+      if (!cache.has(key)) cache.set(key, call("POST", "/api/selection", { mode: "chain", edge: item.edge }));
+      cache.get(key).then((d) => { if (api.hover === item) { hl.edges = d.edges; draw(); } }).catch(() => {});
+    }
   }
   async function showHover(item) {
     const box = $("hover");
