@@ -1,6 +1,6 @@
-"""The studio page: one HTML document with the shared WebGL core (``viewer/gl.js``), ``studio.js`` and
-``studio.css`` inlined. It holds no user data: the script asks the server's API for everything and
-writes every user string with ``textContent``."""
+"""The studio page: one HTML document with the shared WebGL core (``viewer/gl.js``), the studio's picking
+(``studio_pick.js``), ``studio.js`` and ``studio.css`` inlined. It holds no user data: the script asks
+the server's API for everything and writes every user string with ``textContent``."""
 
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ def _read(path: Path) -> str:
 def render_page() -> str:
     """The page's HTML text (the same bytes every time)."""
     return (_TEMPLATE.replace("@@css@@", _read(_HERE / "studio.css"))
-            .replace("@@js@@", _read(_VIEWER / "gl.js") + "\n" + _read(_HERE / "studio.js")))
+            .replace("@@js@@", "\n".join(_read(p) for p in (_VIEWER / "gl.js", _HERE / "studio_pick.js", _HERE / "studio.js"))))
 
 
 _TEMPLATE = """<!doctype html>
