@@ -10,7 +10,7 @@ warm-up plan, the path's tilt is changed five times (5, 10, 15, 10, 5 deg; six i
   press), until the page has drawn the path in its new status colours (the HTTP round trip and the
   redraw included).
 
-Run: ``PYTHONPATH=src python benchmarks/studio_replan.py``. Target (issue 14, ``targets.yaml``): under 1 s.
+Run: ``PYTHONPATH=src python benchmarks/bench_studio.py``. Target (issue 14, ``targets.yaml``): under 1 s.
 """
 
 from __future__ import annotations
@@ -61,7 +61,7 @@ def main() -> int:
         if Path(CHROMIUM).exists():
             card.add("edit_to_recolour_500_points", _browser(s, i), f"{n} points")
         else:
-            print("studio_replan: /usr/bin/chromium is missing, the browser figure is not measured")
+            print("bench_studio: /usr/bin/chromium is missing, the browser figure is not measured")
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     return card.finish()
 

@@ -64,7 +64,7 @@ bench_calibrate:
   tcp_50_poses:
     {max: 10.0, unit: ms, issue: 8, what: "a 50-pose TCP calibration, median of 200 calls"}
 
-studio_replan:
+bench_studio:
   replan_500_points:
     {max: 1.0, unit: s, issue: 14, what: "studio: a path's tilt edited and the ~500-point path re-planned (YAML edit, validation, IK, collisions), median of 5"}
   edit_to_recolour_500_points:

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from conftest import DATA
+from _paths import DATA, ROOT
 from robsim.errors import InputError
 from robsim.studio import Session
 from robsim.studio import geometry as geo
@@ -283,7 +283,7 @@ def test_cli_new_serves_until_interrupted(tmp_path: Path) -> None:
 
     part = tmp_path / "ftc_11.stp"  # the smallest NIST part: the command's own load stays short
     os.symlink(DATA / "nist" / "nist_ftc_11_asme1_rb.stp", part)
-    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")}
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
     proc = subprocess.Popen([sys.executable, "-m", "robsim.cli", "studio", "--new", str(part), "--robot", "kuka_kr16_2",
                              "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     try:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import DATA
+from _paths import DATA
 from robsim import cell as cellmod
 from robsim import spatial
 from robsim.errors import InputError

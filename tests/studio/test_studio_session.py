@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import DATA
+from _paths import DATA, ROOT
 from robsim import pipeline
 from robsim.errors import InputError
 from robsim.studio import Session
@@ -157,7 +157,7 @@ def test_starter_cell_and_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]
 def test_add_fixture(session: Session, cell_file: Path) -> None:
     from robsim.studio.geometry import fixture_meshes
 
-    table = Path(__file__).resolve().parents[1] / "src" / "robsim" / "data" / "demo" / "table.stl"
+    table = ROOT / "src" / "robsim" / "data" / "demo" / "table.stl"
     os.symlink(table, cell_file.parent / "table.stl")
     world = session.world
     k = session.add_fixture("table.stl", name="table", xyz=[1100, 0, -500], rpy=[0, 0, 90])

@@ -3,7 +3,7 @@
 A :class:`Session` reads the cell file once, loads its robot, workpiece and collision world once,
 and then edits the cell's *text*: every operation (add a path, set a path parameter, move the
 work object, the base or a fixture) rewrites one value of the YAML with the round-trip editor of
-:mod:`robsim.calibrate.yamledit` (comments, key order and units elsewhere kept byte for byte),
+:mod:`robsim.cell.yamledit` (comments, key order and units elsewhere kept byte for byte),
 validates the new text as a cell file, and keeps the old text on the undo stack. Nothing is
 written to disk until :meth:`Session.save`, which shows nothing it has not shown in
 :meth:`Session.diff` and refuses a file that changed on disk meanwhile.
@@ -243,7 +243,7 @@ class Session:
 
     def set_param(self, index: int, key: str, value: Any) -> None:
         """Set ``paths[index].key`` (one of :data:`PATH_PARAMS`, cell file units) in the text."""
-        from robsim.calibrate.yamledit import update_yaml_value
+        from robsim.cell.yamledit import update_yaml_value
 
         self._path_index(index)
         if key not in PATH_PARAMS:
@@ -284,7 +284,7 @@ class Session:
     def move(self, what: str, *, xyz: Any, rpy: Any) -> None:
         """Place the work object (its user frame), the robot base, the workpiece or ``fixture:N`` at
         ``xyz`` (mm) and ``rpy`` (deg) in its parent frame (the cell file's Frame)."""
-        from robsim.calibrate.yamledit import update_yaml_value
+        from robsim.cell.yamledit import update_yaml_value
 
         if what.startswith("fixture:") and what[8:].isdigit() and int(what[8:]) < len(self.cell.spec.fixtures):
             key = f"fixtures.{int(what[8:])}.placement"
@@ -310,7 +310,7 @@ class Session:
         Only placements and path parameters may change: keys under ``work_object``, ``robot.base``,
         ``workpiece.placement``, ``fixtures[i].placement`` and ``paths[i].<one of PATH_PARAMS>``.
         """
-        from robsim.calibrate.yamledit import update_yaml_value
+        from robsim.cell.yamledit import update_yaml_value
 
         if not isinstance(changes, dict) or not changes:
             raise InputError("a suggestion's changes must be a non-empty mapping of cell keys to values.")

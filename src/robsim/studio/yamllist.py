@@ -1,6 +1,6 @@
 """Append an item to a list of a user's YAML file, every other byte kept.
 
-The list-append twin of :func:`robsim.calibrate.yamledit.update_yaml_value`: the studio adds a
+The list-append twin of :func:`robsim.cell.yamledit.update_yaml_value`: the studio adds a
 path entry to the cell file's ``paths:`` list this way. The new item is written in block style with
 the indentation of the list's first item (its mapping values in flow style); a missing list is added
 as the last top-level key. The result is read back and must equal the old data with the item added.
@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from robsim.calibrate.yamledit import check_plain_yaml, format_scalar, node_at
+from robsim.cell.yamledit import check_plain_yaml, format_scalar, node_at
 from robsim.errors import InputError, RobSimError
 
 __all__ = ["append_yaml_item", "flow"]
