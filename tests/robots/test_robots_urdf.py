@@ -342,7 +342,7 @@ def test_malformed_files(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="root element is <sdf>"):
         load_urdf(p)
     p.write_text('<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:include filename="a"/></robot>')
-    with pytest.raises(InputError, match="xacro"):
+    with pytest.raises(InputError, match="xacro include in .*x.urdf: cannot read .*No such file"):
         load_urdf(p)
     # an expanded file that keeps the xacro namespace declaration (and other extras) is fine
     p.write_text(
@@ -412,8 +412,9 @@ def test_ik_with_continuous_and_unbounded_joints(tmp_path: Path) -> None:
 def test_robot_from_urdf_through_load(kr6: UrdfModel) -> None:
     from robsim import robots
 
-    r = robots.load(str(KR6_URDF))
-    assert r.dof == 6 and r.n_branches == 8 and r.brand == "generic" and r.kind == "urdf"
+    assert robots.load(str(KR6_URDF)).kind == "opw"  # the closed form is found (tests/robots/test_robots_fit.py)
+    r = robots.load(str(KR6_URDF), closed_form=False)
+    assert r.dof == 6 and r.n_branches == 8 and r.brand == "generic" and r.kind == "chain"
     assert r.id == "kr6_r700_sixx" and r.name == "kuka_kr6_r700_sixx_test"
     np.testing.assert_allclose(r.joint_limits, kr6.limits)
     np.testing.assert_allclose(r.max_speed, kr6.max_speed)

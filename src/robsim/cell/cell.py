@@ -137,16 +137,25 @@ class Cell:
     # ---- lazily loaded parts
     @property
     def robot(self) -> Robot:
-        """The robot model (``robsim.robots.load`` of ``robot.id``)."""
+        """The robot model (``robsim.robots.load`` of ``robot.file`` or ``robot.id``, with the
+        description keys ``args``, ``packages``, ``base_link``, ``tip_link``, ``continuous_limits``)."""
         if self._robot is None:
             from robsim import robots
 
-            rid = self.spec.robot.id
-            target = str(self.resolve(rid)) if rid.lower().endswith((".yaml", ".yml", ".urdf")) else rid
+            spec = self.spec.robot
+            rid = spec.file or spec.id
+            key = "file" if spec.file else "id"
+            target = str(self.resolve(rid)) if rid.lower().endswith((".yaml", ".yml", ".urdf", ".xacro")) else rid
+            options: dict[str, Any] = {}
+            if robots.is_description(rid):
+                options = {"args": dict(spec.args), "packages": [str(self.resolve(d)) for d in spec.packages],
+                           "base": spec.base_link, "tip": spec.tip_link}
+                if spec.continuous_limits is not None:
+                    options["continuous_limits"] = tuple(np.radians(spec.continuous_limits))
             try:
-                self._robot = robots.load(target)
+                self._robot = robots.load(target, **options)
             except InputError as exc:
-                raise self._err(("robot", "id"), str(exc).rstrip(".")) from exc
+                raise self._err(("robot", key), str(exc).rstrip(".")) from exc
         return self._robot
 
     @property
@@ -345,9 +354,9 @@ class Cell:
 
     def _files(self) -> Iterator[tuple[tuple[Any, ...], str]]:
         s = self.spec
-        rid = s.robot.id
-        if rid.lower().endswith((".yaml", ".yml", ".urdf")):
-            yield ("robot", "id"), rid
+        rid = s.robot.file or s.robot.id
+        if rid.lower().endswith((".yaml", ".yml", ".urdf", ".xacro")):
+            yield ("robot", "file" if s.robot.file else "id"), rid
         if s.tool.mesh:
             yield ("tool", "mesh"), s.tool.mesh
         if s.workpiece is not None:

@@ -256,12 +256,46 @@ class Frame(_Model):
         return cls(xyz=(x, y, z), rpy=(roll, pitch, yaw))
 
 
+XacroArg = str | int | float | bool
+
+
 class RobotSpec(_Model):
-    """``robot``: which robot, where its base is and its home position."""
+    """``robot``: which robot, where its base is and its home position.
+
+    ``id`` is a library id or a robot YAML/URDF/xacro file; ``file`` names a URDF or xacro file
+    instead (then ``id`` defaults to it). For such files: ``args`` are the xacro arguments,
+    ``packages`` extra ROS package folders (searched before ``ROS_PACKAGE_PATH`` and
+    ``AMENT_PREFIX_PATH``), ``base_link`` / ``tip_link`` the chain's ends and
+    ``continuous_limits`` [lo, hi] deg the range of continuous joints (default ±360).
+    """
 
     id: str = Field(min_length=1, max_length=MAX_PATH_NAME)
+    file: str | None = Field(default=None, min_length=1, max_length=MAX_PATH_NAME)
+    args: dict[Annotated[str, Field(max_length=MAX_NAME)], XacroArg] = Field(default_factory=dict, max_length=256)
+    packages: list[Annotated[str, Field(min_length=1, max_length=MAX_PATH_NAME)]] = Field(default_factory=list,
+                                                                                          max_length=64)
+    base_link: Name | None = None
+    tip_link: Name | None = None
+    continuous_limits: tuple[Joint, Joint] | None = None
     base: Frame = Frame()
     home: list[Joint] | None = Field(default=None, max_length=MAX_JOINTS)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _id_from_file(cls, data: Any) -> Any:
+        if isinstance(data, dict) and data.get("file") and "id" not in data:
+            return {**data, "id": data["file"]}
+        return data
+
+    @model_validator(mode="after")
+    def _description_keys(self) -> RobotSpec:
+        target = self.file or self.id
+        extra = [k for k in ("args", "packages", "base_link", "tip_link", "continuous_limits") if getattr(self, k)]
+        if extra and not target.lower().endswith((".urdf", ".xacro")):
+            raise ValueError(f"{', '.join(extra)} apply to a URDF or xacro robot file only, not {target!r}")
+        if self.continuous_limits is not None and not self.continuous_limits[0] < self.continuous_limits[1]:
+            raise ValueError("continuous_limits must be [lo, hi] with lo < hi")
+        return self
 
 
 class ToolSpec(_Model):

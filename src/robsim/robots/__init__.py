@@ -2,7 +2,8 @@
 
 ``names()`` lists the library ids (one YAML file per robot in ``library/``), ``load(x)`` takes
 a library id, a path to a robot YAML (the library's schema, see any file in ``library/``) or a
-path to a URDF, and returns a :class:`Robot`.
+path to a URDF or xacro file (expanded in-process; a closed form is fitted where the chain has
+one, see ``robots/fit.py``), and returns a :class:`Robot`.
 
 Library files carry the source of every number (``sources``), how well the set is verified
 (``status``) and which values are published, inferred, estimated or stand-ins (``data_status``,
@@ -40,7 +41,7 @@ from robsim.robots import brands, flags
 from robsim.robots.base import BRANDS, DATA_STATUSES, DATA_VALUES, Robot
 from robsim.spatial import invert, transl
 
-__all__ = ["Robot", "names", "load", "from_dict", "LIBRARY_DIR", "BRANDS", "CONTROLLER_BASE", "controller_base"]
+__all__ = ["Robot", "names", "load", "is_description", "from_dict", "LIBRARY_DIR", "BRANDS", "CONTROLLER_BASE", "controller_base"]
 
 LIBRARY_DIR = Path(__file__).with_name("library")
 
@@ -344,21 +345,34 @@ def _load_library(rid: str) -> Robot:
     return _load_yaml(_library_index()[rid])
 
 
-def load(name_or_path: str | Path) -> Robot:
-    """A library robot by id, or a robot YAML / URDF file by path."""
+_DESCRIPTION_SUFFIXES = (".urdf", ".xacro")
+
+
+def is_description(name: str) -> bool:
+    """True for a URDF or xacro file name (``.urdf``, ``.xacro``, ``.urdf.xacro``)."""
+    return name.lower().endswith(_DESCRIPTION_SUFFIXES)
+
+
+def load(name_or_path: str | Path, **options: Any) -> Robot:
+    """A library robot by id, or a robot YAML / URDF / xacro file by path.
+
+    ``options`` apply to URDF and xacro files (:func:`robsim.robots.urdf.robot_from_urdf`):
+    ``args`` (xacro arguments), ``packages`` (extra ROS package folders), ``base`` and ``tip``
+    (link names), ``continuous_limits`` ((lo, hi) rad), ``require_meshes``, ``closed_form``.
+    """
     key = str(name_or_path)
-    if key in _library_index():
+    if key in _library_index() and not options:
         return _load_library(key)
     path = Path(key)
-    if path.suffix.lower() in (".yaml", ".yml"):
+    if path.suffix.lower() in (".yaml", ".yml") and not options:
         return _load_yaml(regular_file(path, "robot file"))
-    if path.suffix.lower() == ".urdf":
+    if is_description(key):
         regular_file(path, "robot file")
-        try:
-            from robsim.robots.urdf import robot_from_urdf
-        except ImportError:
-            raise InputError(f"cannot load {path}: URDF support is not installed in this build.") from None
-        return robot_from_urdf(path)
+        from robsim.robots.urdf import robot_from_urdf
+
+        return robot_from_urdf(path, **options)
+    if options:
+        raise InputError(f"robot {key!r}: {', '.join(sorted(options))} apply to URDF and xacro files only.")
     close = [n for n in names() if key.lower() in n]
     hint = f" Did you mean {', '.join(close[:5])}?" if close else " `robsim robots` lists them."
-    raise InputError(f"unknown robot {key!r}: not a library id nor a .yaml/.urdf file.{hint}")
+    raise InputError(f"unknown robot {key!r}: not a library id nor a .yaml/.urdf/.xacro file.{hint}")

@@ -2,9 +2,10 @@
 
 ``load_urdf(path)`` parses a URDF file with ``xml.etree``, checks it (every malformed element
 raises :class:`~robsim.errors.InputError` naming the file and the element), resolves mesh file
-names (``package://pkg/...`` by looking for a folder ``pkg`` among the URDF's ancestors, their
-children and ``ROS_PACKAGE_PATH``; ``file://`` and relative paths from the URDF's folder) and
-extracts the serial chain from the root link to a tip:
+names (``package://pkg/...`` through :func:`robsim.robots.description.find_package`: the cell's
+``robot.packages``, the URDF's ancestors, ``ROS_PACKAGE_PATH`` and ``AMENT_PREFIX_PATH``;
+``file://`` and relative paths from the URDF's folder) and extracts the serial chain from the
+root link (or a chosen base link) to a tip:
 
 * ``tip=None``: the link ``tool0`` when it exists, otherwise the end of the longest chain (most
   moving joints, then most joints, then the first name in alphabetical order);
@@ -13,23 +14,36 @@ extracts the serial chain from the root link to a tip:
 URDF "continuous" joints become revolute joints without limits (``UrdfModel.limits`` gives
 them [-2*pi, 2*pi]). Inertials and geometry of links attached through fixed joints are folded
 into the moving link they ride on, so ``inertias``, ``visuals`` and ``collisions`` hold one entry
-per frame of :meth:`Chain.link_poses` (base link, then each moving link). Xacro files must be
-expanded first (``xacro robot.urdf.xacro > robot.urdf``).
+per frame of :meth:`Chain.link_poses` (base link, then each moving link). Xacro files (and URDFs
+that still hold xacro elements) are expanded in-process (:mod:`robsim.robots.description`).
 """
 
 from __future__ import annotations
 
 import os
 import xml.etree.ElementTree as ET
-from collections.abc import Container
-from dataclasses import dataclass, field, replace
+from collections.abc import Container, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Literal
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from robsim.errors import InputError
 from robsim.robots.chain import Chain, ChainKinematics, Joint
+from robsim.robots.description import read_text
+from robsim.robots.urdf_parts import (
+    Geometry,
+    Inertial,
+    Link,
+    _combine,
+    _Ctx,
+    _float,
+    _floats,
+    _geometry,
+    _inertial,
+    _origin,
+)
 from robsim.spatial import FloatArray
 
 if TYPE_CHECKING:
@@ -39,62 +53,6 @@ if TYPE_CHECKING:
 __all__ = ["Geometry", "Inertial", "Link", "UrdfModel", "load_urdf", "robot_from_urdf"]
 
 _URDF_JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed", "floating", "planar")
-
-
-@dataclass(frozen=True, eq=False)
-class Geometry:
-    """One visual or collision shape.
-
-    Attributes
-    ----------
-    kind : {"mesh", "box", "cylinder", "sphere"}
-    X_LG : (4, 4) float
-        Shape frame in the frame it is listed under (its own link in ``UrdfModel.links``, the
-        moving link in ``UrdfModel.visuals`` / ``collisions``), metres.
-    link : str
-        The URDF link the shape belongs to.
-    filename : Path or None
-        Resolved mesh file (meshes only).
-    scale : (3,) float
-        Mesh scale (ones unless given).
-    size : (3,) float or None
-        Box edge lengths, m.
-    radius, length : float or None
-        Cylinder (axis along z, centred) and sphere dimensions, m.
-    """
-
-    kind: Literal["mesh", "box", "cylinder", "sphere"]
-    X_LG: FloatArray
-    link: str
-    filename: Path | None = None
-    scale: FloatArray = field(default_factory=lambda: np.ones(3))
-    size: FloatArray | None = None
-    radius: float | None = None
-    length: float | None = None
-
-    def moved(self, X_AL: FloatArray) -> Geometry:
-        """The same shape with its pose expressed in frame A (``X_AG = X_AL @ X_LG``)."""
-        return replace(self, X_LG=X_AL @ self.X_LG)
-
-
-@dataclass(frozen=True, eq=False)
-class Inertial:
-    """Mass properties of one link: mass (kg), centre of mass ``com`` (3,) m in the link frame,
-    inertia ``I`` (3, 3) kg m^2 about the centre of mass in link-frame axes."""
-
-    mass: float
-    com: FloatArray
-    I: FloatArray
-
-
-@dataclass(frozen=True, eq=False)
-class Link:
-    """A URDF link with its inertial (None when absent) and shapes in its own frame."""
-
-    name: str
-    inertial: Inertial | None
-    visuals: tuple[Geometry, ...]
-    collisions: tuple[Geometry, ...]
 
 
 @dataclass(frozen=True, eq=False)
@@ -169,160 +127,11 @@ class UrdfModel:
 
 
 # --------------------------------------------------------------------------------------------
-# parsing helpers
 
 
-class _Ctx:
-    def __init__(self, path: Path) -> None:
-        self.path = path
-
-    def error(self, what: str) -> InputError:
-        return InputError(f"{self.path}: {what}")
-
-
-def _describe(el: ET.Element) -> str:
-    name = el.get("name")
-    return f"<{el.tag} name={name!r}>" if name is not None else f"<{el.tag}>"
-
-
-def _floats(ctx: _Ctx, text: str | None, n: int, where: str, default: tuple[float, ...] | None = None) -> FloatArray:
-    if text is None:
-        if default is None:
-            raise ctx.error(f"{where} is missing.")
-        return np.array(default, dtype=np.float64)
-    parts = text.split()
-    try:
-        vals = np.array([float(p) for p in parts], dtype=np.float64)
-    except ValueError:
-        raise ctx.error(f"{where} must be {n} numbers, got {text!r}.") from None
-    if vals.size != n or not np.all(np.isfinite(vals)):
-        raise ctx.error(f"{where} must be {n} finite numbers, got {text!r}.")
-    return vals
-
-
-def _float(ctx: _Ctx, el: ET.Element, key: str, where: str, default: float | None = None) -> float | None:
-    text = el.get(key)
-    if text is None:
-        return default
-    return float(_floats(ctx, text, 1, f"{where} {key}")[0])
-
-
-def _origin(ctx: _Ctx, parent: ET.Element, where: str) -> FloatArray:
-    from robsim.spatial import matrix_from_rpy
-
-    el = parent.find("origin")
-    X = np.eye(4)
-    if el is None:
-        return X
-    xyz = _floats(ctx, el.get("xyz"), 3, f"{where} <origin> xyz", (0.0, 0.0, 0.0))
-    rpy = _floats(ctx, el.get("rpy"), 3, f"{where} <origin> rpy", (0.0, 0.0, 0.0))
-    X[:3, :3] = matrix_from_rpy(rpy)
-    X[:3, 3] = xyz
-    return X
-
-
-def _resolve_mesh(ctx: _Ctx, uri: str, where: str, require: bool) -> Path:
-    base = ctx.path.parent
-    candidates: list[Path] = []
-    if uri.startswith("package://"):
-        pkg, _, rel = uri[len("package://") :].partition("/")
-        if not pkg or not rel:
-            raise ctx.error(f"{where} mesh filename {uri!r} is not of the form package://PACKAGE/PATH.")
-        for anc in (base, *base.parents):
-            if anc.name == pkg:
-                candidates.append(anc / rel)
-            candidates.append(anc / pkg / rel)
-        for d in filter(None, os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep)):
-            candidates += [Path(d) / pkg / rel, Path(d) / rel] if Path(d).name != pkg else [Path(d) / rel]
-    elif uri.startswith("file://"):
-        p = Path(uri[len("file://") :])
-        candidates.append(p if p.is_absolute() else base / p)
-    else:
-        p = Path(uri)
-        candidates.append(p if p.is_absolute() else base / p)
-    for c in candidates:
-        if c.is_file():
-            return c.resolve()
-    if require:
-        raise ctx.error(f"{where} mesh file {uri!r} not found (looked for {candidates[0]}).")
-    return candidates[0]
-
-
-def _geometry(ctx: _Ctx, el: ET.Element, link: str, where: str, require_meshes: bool) -> Geometry:
-    X = _origin(ctx, el, where)
-    g = el.find("geometry")
-    if g is None or len(g) == 0:
-        raise ctx.error(f"{where} has no <geometry> shape.")
-    shape = g[0]
-    w = f"{where} <{shape.tag}>"
-    if shape.tag == "mesh":
-        uri = shape.get("filename")
-        if not uri:
-            raise ctx.error(f"{w} has no filename.")
-        path = _resolve_mesh(ctx, uri, where, require_meshes)
-        scale = _floats(ctx, shape.get("scale"), 3, f"{w} scale", (1.0, 1.0, 1.0))
-        return Geometry("mesh", X, link, filename=path, scale=scale)
-    if shape.tag == "box":
-        size = _floats(ctx, shape.get("size"), 3, f"{w} size")
-        if np.any(size < 0):
-            raise ctx.error(f"{w} size must not be negative.")
-        return Geometry("box", X, link, size=size)
-    if shape.tag == "cylinder":
-        r, length = _float(ctx, shape, "radius", w), _float(ctx, shape, "length", w)
-        if r is None or length is None or r < 0 or length < 0:
-            raise ctx.error(f"{w} needs radius and length >= 0.")
-        return Geometry("cylinder", X, link, radius=r, length=length)
-    if shape.tag == "sphere":
-        r = _float(ctx, shape, "radius", w)
-        if r is None or r < 0:
-            raise ctx.error(f"{w} needs a radius >= 0.")
-        return Geometry("sphere", X, link, radius=r)
-    raise ctx.error(f"{where} has unknown geometry <{shape.tag}> (expected mesh, box, cylinder or sphere).")
-
-
-def _inertial(ctx: _Ctx, el: ET.Element, where: str) -> Inertial:
-    w = f"{where} <inertial>"
-    X = _origin(ctx, el, w)
-    m_el = el.find("mass")
-    if m_el is None:
-        raise ctx.error(f"{w} has no <mass>.")
-    mass = _float(ctx, m_el, "value", f"{w} <mass>")
-    if mass is None or mass < 0:
-        raise ctx.error(f"{w} <mass> needs a value >= 0.")
-    i_el = el.find("inertia")
-    if i_el is None:
-        raise ctx.error(f"{w} has no <inertia>.")
-    keys = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
-    v = {}
-    for k in keys:
-        val = _float(ctx, i_el, k, f"{w} <inertia>")
-        if val is None:
-            raise ctx.error(f"{w} <inertia> is missing {k}.")
-        v[k] = val
-    I_C = np.array([[v["ixx"], v["ixy"], v["ixz"]], [v["ixy"], v["iyy"], v["iyz"]], [v["ixz"], v["iyz"], v["izz"]]])
-    R = X[:3, :3]
-    return Inertial(float(mass), X[:3, 3].copy(), R @ I_C @ R.T)
-
-
-def _combine(parts: list[tuple[Inertial, FloatArray]]) -> tuple[float, FloatArray, FloatArray]:
-    """Total mass, centre of mass and inertia about it of inertials placed at X_AL in frame A."""
-    m = sum(inr.mass for inr, _ in parts)
-    if m <= 0:
-        return 0.0, np.zeros(3), np.zeros((3, 3))
-    coms = [X[:3, :3] @ inr.com + X[:3, 3] for inr, X in parts]
-    c = sum(inr.mass * p for (inr, _), p in zip(parts, coms, strict=True)) / m
-    I = np.zeros((3, 3))
-    for (inr, X), p in zip(parts, coms, strict=True):
-        R = X[:3, :3]
-        d = p - c
-        I += R @ inr.I @ R.T + inr.mass * (d @ d * np.eye(3) - np.outer(d, d))
-    return float(m), np.asarray(c, dtype=np.float64), I
-
-
-# --------------------------------------------------------------------------------------------
-
-
-def load_urdf(path: str | os.PathLike[str], *, tip: str | None = None, require_meshes: bool = True) -> UrdfModel:
+def load_urdf(path: str | os.PathLike[str], *, tip: str | None = None, base: str | None = None,
+              require_meshes: bool = True, args: dict[str, Any] | None = None,
+              packages: Sequence[str | os.PathLike[str]] = ()) -> UrdfModel:
     """Parse a URDF file and extract the serial chain from its root link to ``tip``.
 
     Parameters
@@ -331,8 +140,15 @@ def load_urdf(path: str | os.PathLike[str], *, tip: str | None = None, require_m
         The ``.urdf`` file.
     tip : str, optional
         Tip link of the chain. Default: ``tool0`` if present, else the end of the longest chain.
+    base : str, optional
+        Base link of the chain (the robot's mounting face). Default: the root link; links above
+        it are left out.
     require_meshes : bool
         Raise when a mesh file cannot be found (default). With False the unresolved path is kept.
+    args : dict, optional
+        xacro arguments of a ``.xacro`` file (``name:=value``).
+    packages : sequence of path-like
+        Extra ROS package folders for ``$(find pkg)`` and ``package://`` (searched first).
 
     Returns
     -------
@@ -346,11 +162,15 @@ def load_urdf(path: str | os.PathLike[str], *, tip: str | None = None, require_m
         planar or mimic joint; the message names the file and the element.
     """
     p = Path(path)
-    ctx = _Ctx(p)
-    root_el = _read_root(ctx, p)
+    ctx = _Ctx(p, packages)
+    root_el = _read_root(ctx, p, args)
     links = _links(ctx, root_el, require_meshes)
     tree = _joints(ctx, root_el, links)
     root, order, path_to = _walk(ctx, links, tree)
+    if base is not None:
+        if base not in links:
+            raise ctx.error(f"base link {base!r} is not defined.")
+        root, order, path_to = _subtree(tree, base, path_to, order)
     tip = _tip(ctx, links, tree, root, path_to, tip)
     chain_joints = path_to[tip]
     # the flange: tool0 when it hangs off the tip by fixed joints
@@ -398,12 +218,9 @@ class _Tree:
     ends: dict[str, tuple[str, str]] = field(default_factory=dict)
 
 
-def _read_root(ctx: _Ctx, p: Path) -> ET.Element:
-    """The ``<robot>`` element of an expanded URDF file."""
-    try:
-        text = p.read_bytes()
-    except OSError as exc:
-        raise InputError(f"{p}: cannot read the URDF file ({exc.strerror or exc}).") from None
+def _read_root(ctx: _Ctx, p: Path, args: dict[str, Any] | None) -> ET.Element:
+    """The ``<robot>`` element of a URDF file (xacro expanded first)."""
+    text = read_text(p, args, ctx.packages)
     try:
         root_el = ET.fromstring(text)
     except ET.ParseError as exc:
@@ -411,9 +228,6 @@ def _read_root(ctx: _Ctx, p: Path) -> ET.Element:
         raise ctx.error(f"not valid XML (line {line}, column {col}).") from None
     if root_el.tag != "robot":
         raise ctx.error(f"the root element is <{root_el.tag}>, expected <robot>.")
-    # expanded files often keep the xmlns:xacro declaration; only xacro elements mean "not expanded"
-    if any(el.tag.startswith("{") and "xacro" in el.tag for el in root_el.iter()):
-        raise ctx.error("is a xacro file; expand it with xacro first (xacro FILE > robot.urdf).")
     return root_el
 
 
@@ -544,6 +358,14 @@ def _walk(ctx: _Ctx, links: dict[str, Link], tree: _Tree) -> tuple[str, list[str
     return root, order, path_to
 
 
+def _subtree(tree: _Tree, base: str, path_to: dict[str, list[str]],
+             order: list[str]) -> tuple[str, list[str], dict[str, list[str]]]:
+    """The walk of :func:`_walk` restarted at link ``base``: the links below it, with their joints from it."""
+    k = len(path_to[base])
+    below = [n for n in order if n == base or path_to[n][:k] == path_to[base] and len(path_to[n]) > k]
+    return base, below, {n: path_to[n][k:] for n in below}
+
+
 def _tip(ctx: _Ctx, links: dict[str, Link], tree: _Tree, root: str, path_to: dict[str, list[str]],
          tip: str | None) -> str:
     """The chain's tip link (see the module docstring), checked: no floating, planar or mimic joint
@@ -553,13 +375,15 @@ def _tip(ctx: _Ctx, links: dict[str, Link], tree: _Tree, root: str, path_to: dic
         return tree.types[jn] not in ("fixed",)
 
     if tip is None:
-        if "tool0" in links:
+        if "tool0" in path_to:
             tip = "tool0"
         else:
-            leaves = [name for name in links if not tree.children[name]]
+            leaves = [name for name in path_to if not tree.children[name]]
             tip = min(leaves, key=lambda n: (-sum(moving(j) for j in path_to[n]), -len(path_to[n]), n))
     elif tip not in links:
         raise ctx.error(f"tip link {tip!r} is not defined.")
+    elif tip not in path_to:
+        raise ctx.error(f"tip link {tip!r} is not below the base link {root!r}.")
     for jn in path_to[tip]:
         if tree.types[jn] in ("floating", "planar"):
             raise ctx.error(f"the chain to {tip!r} passes through {tree.types[jn]} joint {jn!r}, which is not supported.")
@@ -623,33 +447,46 @@ def _check_chain_bounds(model: UrdfModel, path: Path) -> None:
 
 
 def robot_from_urdf(
-    path: str | os.PathLike[str], *, tip: str | None = None, require_meshes: bool = True, **options: int | float
+    path: str | os.PathLike[str], *, tip: str | None = None, base: str | None = None, require_meshes: bool = True,
+    args: dict[str, Any] | None = None, packages: Sequence[str | os.PathLike[str]] = (),
+    continuous_limits: tuple[float, float] | None = None, closed_form: bool = True, **options: int | float
 ) -> Robot:
-    """A :class:`~robsim.robots.base.Robot` with numeric-IK kinematics from a URDF file.
+    """A :class:`~robsim.robots.base.Robot` from a URDF or xacro file.
+
+    The chain from ``base`` (default the root link) to ``tip`` (default ``tool0``) is checked for
+    a closed form (:func:`robsim.robots.fit.fit_opw`, proved on 10,000 joint sets): where one is
+    found, ``kind`` is "opw", ``parameters`` holds the fitted set and ``sources["kinematics"]``
+    the offsets, signs and proof; otherwise ``kind`` is "chain" and IK is numeric
+    (:class:`ChainKinematics`, ``options`` such as ``n_seeds`` go to it). ``closed_form=False``
+    keeps the numeric chain.
 
     Joint limits and speeds come from the URDF ``<limit>`` elements (continuous joints:
-    [-2*pi, 2*pi]; a missing velocity: a 100 deg/s placeholder, named in ``sources``); max
-    accelerations are estimated as full speed in 0.25 s. The brand is "generic", the home
-    position zero moved into the limits. The parsed :class:`UrdfModel` (meshes, inertias) is
-    ``robot.kin.urdf``. ``options`` go to :class:`ChainKinematics` (``n_seeds``, ...).
+    ``continuous_limits`` rad, default [-2*pi, 2*pi]; a missing velocity: a 100 deg/s
+    placeholder, named in ``sources``); max accelerations are estimated as full speed in 0.25 s.
+    The brand is "generic", the home position zero moved into the limits. The parsed
+    :class:`UrdfModel` (meshes, inertias) is ``robot.kin.urdf``.
     """
     # the library's rules for unpublished speeds and accelerations
     from robsim.robots import _ACCEL_TIME_S, _PLACEHOLDER_SPEED_DEG_S
     from robsim.robots.base import Robot
 
     p = Path(path)
-    model = load_urdf(p, tip=tip, require_meshes=require_meshes)
+    model = load_urdf(p, tip=tip, base=base, require_meshes=require_meshes, args=args, packages=packages)
     _check_chain_bounds(model, p)
-    kin = model.kinematics(**options)
-    kin.urdf = model  # type: ignore[attr-defined]
     limits = model.limits
+    if continuous_limits is not None:
+        lo, hi = (float(v) for v in continuous_limits)
+        free = np.array([j.kind == "revolute" and j.limits is None for j in model.chain.active])
+        limits[free] = lo, hi
     speed = model.max_speed
     sources = {
         "kinematics": f"URDF {p.name}: chain {model.root} -> {model.tip}, flange {model.flange}",
-        "limits": f"URDF {p.name} <limit> lower/upper (continuous joints: ±360°)",
+        "limits": f"URDF {p.name} <limit> lower/upper (continuous joints: "
+                  f"{'the cell' if continuous_limits is not None else '±360°'})",
         "max_speed": f"URDF {p.name} <limit> velocity",
         "max_accel": f"estimate: max speed reached in {_ACCEL_TIME_S} s (no published value)",
     }
+    kin, kind, parameters, X_CD = _closed_or_chain(model, closed_form, sources, options)
     status = {"joint_limits": "published", "max_speed": "published", "max_accel": "estimate", "payload": "unknown",
               "max_tcp_speed": "estimate", "controller_base": "unverified", "inertias": "estimate"}
     sources.update(payload="a URDF carries no rated payload",
@@ -664,7 +501,7 @@ def robot_from_urdf(
         sources["max_speed"] += f"; {names}: no velocity, {_PLACEHOLDER_SPEED_DEG_S:g}°/s placeholder"
         status["max_speed"] = "placeholder"
     return Robot(
-        id=p.stem,
+        id=p.name.split(".")[0],
         name=model.name,
         maker="",
         brand="generic",
@@ -673,8 +510,35 @@ def robot_from_urdf(
         max_speed=speed,
         max_accel=speed / _ACCEL_TIME_S,
         home=np.clip(0.0, limits[:, 0], limits[:, 1]),
+        X_CD=X_CD,
         sources=sources,
         status="URDF",
-        kind="urdf",
+        kind=kind,
+        parameters=parameters,
         data_status=status,
     )
+
+
+def _closed_or_chain(model: UrdfModel, closed_form: bool, sources: dict[str, str],
+                     options: dict[str, int | float]) -> tuple[Any, str, dict[str, float], FloatArray]:
+    """The kinematics of a URDF robot: ``(kin, kind, parameters, X_CD)``, a proved closed form
+    where there is one (``sources["kinematics"]`` says which and how well)."""
+    from robsim.robots.fit import PROOF_SAMPLES, FittedKinematics, fit_opw
+
+    fit = fit_opw(model.chain) if closed_form else None
+    if fit is None:
+        kin: Any = model.kinematics(**options)
+        kin.urdf = model
+        if closed_form:
+            sources["kinematics"] += "; no closed form (not OPW): numeric IK"
+        return kin, "chain", {}, np.eye(4)
+    kin = FittedKinematics(fit.kin, model.chain, fit.X_BD, fit.X_tool)
+    kin.urdf = model  # type: ignore[attr-defined]
+    deg = np.round(np.degrees(fit.kin.offsets), 6) + 0.0
+    sources["kinematics"] += (
+        f"; OPW closed form fitted: offsets deg {deg.tolist()}, signs {fit.kin.signs.astype(int).tolist()}"
+        + ("" if np.allclose(fit.X_BD, np.eye(4)) else ", model base turned/shifted from the base link")
+        + ("" if np.allclose(fit.X_tool, np.eye(4), atol=1e-9) else ", flange off the model's (a tool transform)")
+        + f"; proved: FK equal to the chain's within {fit.error_m:.1e} m / {fit.error_rad:.1e} rad "
+          f"over {PROOF_SAMPLES:,} random joint sets")
+    return kin, "opw", {k: round(v, 12) + 0.0 for k, v in fit.parameters.items()}, fit.X_BD

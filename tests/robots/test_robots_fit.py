@@ -1,0 +1,95 @@
+"""Closed forms found in URDF/xacro chains (robsim.robots.fit): OPW recognised on three makers' real
+ROS-Industrial descriptions, parameters equal to the library's, proved FK, and the numeric fallback."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+from _paths import DATA
+
+from robsim import robots
+from robsim.robots.description import expand
+from robsim.robots.fit import fit_opw
+from robsim.robots.urdf import load_urdf
+
+RI = DATA / "ros_industrial"
+CASES = [  # description, library entry (the same robot), its maker
+    (RI / "kuka_kr16_support/urdf/kr16_2.xacro", "kuka_kr16_2"),
+    (RI / "abb_irb2400_support/urdf/irb2400.xacro", "abb_irb2400_10"),
+    (RI / "fanuc_m10ia_support/urdf/m10ia.xacro", "fanuc_m10ia"),
+    (DATA / "kr6_r700_sixx/urdf/kr6_r700_sixx.urdf", "kuka_kr6_r700_sixx"),
+]
+
+
+@pytest.mark.parametrize("path, lib", CASES, ids=[c[1] for c in CASES])
+def test_opw_found_on_real_descriptions_equals_the_library(path: Path, lib: str) -> None:
+    r = robots.load(path, require_meshes=False)
+    L = robots.load(lib)
+    assert r.kind == "opw" and r.n_branches == 8
+    for k, v in r.parameters.items():
+        assert v == pytest.approx(L.parameters[k], abs=1e-12), k
+    np.testing.assert_allclose(r.kin.closed.offsets, L.kin.offsets, atol=1e-12)
+    np.testing.assert_array_equal(r.kin.closed.signs, L.kin.signs)
+    assert re.search(r"proved: FK equal to the chain's within [0-9.e-]+ m / [0-9.e-]+ rad over 10,000", 
+                     r.sources["kinematics"])
+    q = r.random_joints(2000, seed=3)
+    # the library's kinematic model (mounting face, decoupled Fanuc J3) is the URDF chain
+    np.testing.assert_allclose(r.fk(q), L.kin.fk(q), atol=1e-10)
+    np.testing.assert_allclose(r.fk(q), r.kin.chain.fk(q), atol=1e-12)
+    np.testing.assert_allclose(r.link_poses(q[:5]), r.kin.chain.link_poses(q[:5]), atol=1e-15)
+    np.testing.assert_allclose(r.jacobian(q[:50]), r.kin.chain.jacobian(q[:50]), atol=1e-12)
+    sols = r.ik(r.fk(q), near=q)
+    err = np.nanmin(np.abs(sols - q[:, None]).max(-1), axis=1)
+    assert err.max() < 1e-8  # the joint set that made the pose is among the branches
+
+
+def _edit(path: Path, tmp_path: Path, old: str, new: str) -> Path:
+    text = expand(path)
+    assert old in text
+    out = tmp_path / f"{path.name.split('.')[0]}_edited.urdf"
+    out.write_text(text.replace(old, new))
+    return out
+
+
+def test_a_turned_and_shifted_base_and_a_tool_flange_are_fitted(tmp_path: Path) -> None:
+    # the KR 16-2 stood on a mount turned 30 deg about z and tilted, with tool0 turned and shifted
+    src = RI / "kuka_kr16_support/urdf/kr16_2.xacro"
+    text = expand(src).replace('<link name="base_link">', '<link name="mount"/><joint name="m" type="fixed">'
+                               '<parent link="mount"/><child link="base_link"/><origin xyz="0.1 -0.2 0.3" '
+                               'rpy="0.2 0.1 0.5236"/></joint><link name="base_link">')
+    text = re.sub(r'(<joint name="joint_a6-tool0" type="fixed">.*?<origin) xyz="0 0 0" rpy="[^"]*"',
+                  r'\1 xyz="0.01 0.02 0.03" rpy="0.3 -0.2 0.1"', text, flags=re.S)
+    p = tmp_path / "kr16_mounted.urdf"
+    p.write_text(text)
+    r = robots.load(p, require_meshes=False)
+    assert r.kind == "opw" and r.kin.urdf.root == "mount"
+    assert r.parameters["a1"] == pytest.approx(0.26, abs=1e-12) and r.parameters["c4"] == pytest.approx(0.158)
+    q = r.random_joints(500, seed=5)
+    np.testing.assert_allclose(r.fk(q), r.kin.chain.fk(q), atol=1e-12)
+    sols = r.ik(r.fk(q), near=q)
+    assert np.nanmin(np.abs(sols - q[:, None]).max(-1), axis=1).max() < 1e-8
+
+
+def test_j6_off_the_wrist_centre_falls_back_to_the_numeric_chain(tmp_path: Path) -> None:
+    # IRB 2400 with its J6 axis 20 mm off the wrist centre (the issue's teaching-model case)
+    p = _edit(RI / "abb_irb2400_support/urdf/irb2400.xacro", tmp_path, 'xyz="0.085 0 0"', 'xyz="0.085 0.02 0"')
+    m = load_urdf(p, require_meshes=False)
+    assert fit_opw(m.chain) is None
+    r = robots.load(p, require_meshes=False)
+    assert r.kind == "chain" and "no closed form" in r.sources["kinematics"]
+    q = r.random_joints(40, seed=7)
+    X = r.fk(q)
+    sols = r.ik(X, near=q + 0.05)
+    ok = np.isfinite(sols[:, 0, 0])
+    assert ok.mean() >= 0.95
+    err = np.linalg.norm(r.fk(sols[ok, 0])[:, :3, 3] - X[ok, :3, 3], axis=-1)
+    assert err.max() < 1e-9
+
+
+def test_ur_structure_is_not_taken_for_opw() -> None:
+    m = load_urdf(RI / "ur_description/urdf/ur.urdf.xacro", args={"ur_type": "ur5e", "name": "u"},
+                  require_meshes=False)
+    assert fit_opw(m.chain) is None  # J2 ∥ J3 ∥ J4: no spherical wrist
