@@ -8,8 +8,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import DATA
 
+from _paths import DATA
 from robsim import robots
 from robsim.robots.description import expand
 from robsim.robots.fit import fit_opw
@@ -33,7 +33,7 @@ def test_opw_found_on_real_descriptions_equals_the_library(path: Path, lib: str)
         assert v == pytest.approx(L.parameters[k], abs=1e-12), k
     np.testing.assert_allclose(r.kin.closed.offsets, L.kin.offsets, atol=1e-12)
     np.testing.assert_array_equal(r.kin.closed.signs, L.kin.signs)
-    assert re.search(r"proved: FK equal to the chain's within [0-9.e-]+ m / [0-9.e-]+ rad over 10,000", 
+    assert re.search(r"proved: FK equal to the chain's within [0-9.e-]+ m / [0-9.e-]+ rad over 10,000",
                      r.sources["kinematics"])
     q = r.random_joints(2000, seed=3)
     # the library's kinematic model (mounting face, decoupled Fanuc J3) is the URDF chain
