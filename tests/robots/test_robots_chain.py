@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from robsim.errors import InputError
 from robsim.robots.chain import Chain, ChainKinematics, Joint, chain_from_dh
-from robsim.robots.chain.ik import _log_rotation
+from robsim.robots.chain.lm import _error
 from robsim.spatial import angle_distance, matrix_from_rotvec, pose, position_distance, rot_x, rot_z
 
 PI = np.pi
@@ -27,6 +27,17 @@ PUMA_LIMITS = np.deg2rad([[-160, 160], [-110, 110], [-135, 135], [-266, 266], [-
 ARM7_D = [0.36, 0.0, 0.42, 0.0, 0.4, 0.0, 0.126]
 ARM7_ALPHA = [-PI / 2, PI / 2, PI / 2, -PI / 2, -PI / 2, PI / 2, 0.0]
 ARM7_LIMITS = np.deg2rad([[-170, 170], [-120, 120], [-170, 170], [-120, 120], [-170, 170], [-120, 120], [-175, 175]])
+
+
+def _log_rotation(R: np.ndarray) -> np.ndarray:
+    """Rotation vectors ``(N, 3)`` of ``R (N, 3, 3)`` as the compiled IK's error term computes them
+    (``log(R_t R^T)`` with the target ``R_t = R`` and the flange at identity)."""
+    out = np.empty((R.shape[0], 3))
+    e, D = np.empty(6), np.empty((3, 3))
+    for k in range(R.shape[0]):
+        _error(np.ascontiguousarray(R[k]), np.zeros(3), np.eye(3), np.zeros(3), 1.0, e, D)
+        out[k] = e[3:]
+    return out
 
 
 @pytest.fixture(scope="module")

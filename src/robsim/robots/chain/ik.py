@@ -1,5 +1,5 @@
-"""Numeric inverse kinematics of a serial chain (:class:`ChainKinematics`), every problem of a batch
-iterated together with per-problem masks.
+"""Numeric inverse kinematics of a serial chain (:class:`ChainKinematics`), compiled (numba, one
+problem at a time with an analytic Jacobian: ``chain/lm.py``).
 
 * Levenberg-Marquardt (damped least squares, Nielsen's gain-ratio damping update) on the flange
   error (position, rotation vector), the orientation weighted by a length of about a third of
@@ -15,6 +15,8 @@ iterated together with per-problem masks.
 * Output: each revolute joint moved to its 2*pi-equivalent nearest ``near`` inside the limits,
   duplicates (closer than 1e-6 rad) removed, the ``near`` solution first, the others by distance
   to ``near``, NaN rows where there are fewer solutions than ``n_branches``.
+* :meth:`ChainKinematics.solve_near`: one solution per target, from ``near`` (the previous path
+  point) or else the first Halton seed that converges, for path following.
 
 Units: metres and radians; targets are flange poses in the base frame.
 """
@@ -29,30 +31,6 @@ from robsim.robots.chain.serial import _BLOCK, _TWO_PI, Chain
 from robsim.spatial import FloatArray, as_poses
 
 __all__ = ["ChainKinematics"]
-
-
-def _log_rotation(R: FloatArray) -> FloatArray:
-    """Rotation vectors ``(N, 3)`` of rotations ``(N, 3, 3)``, stable at 0 and at pi."""
-    v = np.empty((R.shape[0], 3))
-    v[:, 0] = R[:, 2, 1] - R[:, 1, 2]
-    v[:, 1] = R[:, 0, 2] - R[:, 2, 0]
-    v[:, 2] = R[:, 1, 0] - R[:, 0, 1]
-    v *= 0.5
-    s = np.sqrt(np.einsum("ij,ij->i", v, v))
-    c = 0.5 * (np.trace(R, axis1=1, axis2=2) - 1.0)
-    theta = np.arctan2(s, c)
-    e = v * np.divide(theta, s, out=np.ones_like(s), where=s > 1e-300)[:, None]
-    far = c < -0.5
-    if np.any(far):
-        # near pi the antisymmetric part vanishes; the axis comes from the symmetric part
-        Rf, cf, vf = R[far], c[far], v[far]
-        B = 0.5 * (Rf + np.swapaxes(Rf, 1, 2)) - cf[:, None, None] * np.eye(3)
-        k = np.argmax(np.diagonal(B, axis1=1, axis2=2), axis=-1)
-        axis = np.take_along_axis(B, k[:, None, None], axis=2)[:, :, 0]
-        axis /= np.linalg.norm(axis, axis=-1, keepdims=True)
-        sign = np.where(np.einsum("ij,ij->i", axis, vf) < 0.0, -1.0, 1.0)
-        e[far] = axis * (sign * theta[far])[:, None]
-    return e
 
 
 def _primes(n: int) -> list[int]:
@@ -127,6 +105,9 @@ class ChainKinematics:
             rotation_weight = float(np.clip(0.3 * lengths, 0.01, 10.0))
         self.rotation_weight = float(rotation_weight)
         self._halton = _halton(max(self.n_seeds - 1, 0), chain.dof)
+        from robsim.robots.chain.lm import pack
+
+        self._packed = pack(chain)
 
     @property
     def dof(self) -> int:
@@ -187,106 +168,46 @@ class ChainKinematics:
         best = np.take_along_axis(cand, np.argmin(dist, axis=-1)[..., None], axis=-1)[..., 0]
         return np.where(rev, best, q)
 
-    def _errors(self, R: FloatArray, p: FloatArray, R_t: FloatArray, p_t: FloatArray) -> FloatArray:
-        e = np.empty((R.shape[0], 6))
-        e[:, :3] = p_t - p
-        e[:, 3:] = _log_rotation(R_t @ np.swapaxes(R, 1, 2))
-        return e
+    def _flat(self, X_BF: ArrayLike, near: ArrayLike | None,
+              limits: ArrayLike | None) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, tuple[int, ...]]:
+        """Checked inputs of :meth:`solve`: flat targets ``(P, 4, 4)``, references ``(P, n)``,
+        the limits ``lo, hi (n,)`` and the batch shape."""
+        n = self.dof
+        X = as_poses(X_BF, "X_BF")
+        L = self._check_limits(limits)
+        ref: FloatArray
+        if near is None:
+            ref = np.zeros(X.shape[:-2] + (n,))
+        else:
+            try:
+                ref = np.asarray(near, dtype=np.float64)
+            except (TypeError, ValueError) as exc:
+                raise InputError("near must be an array of joint values.") from exc
+            if ref.ndim == 0 or ref.shape[-1] != n or not np.all(np.isfinite(ref)):
+                raise InputError(f"near must be finite joint values of shape (..., {n}), got shape {ref.shape}.")
+        batch = np.broadcast_shapes(X.shape[:-2], ref.shape[:-1])
+        Xf = np.ascontiguousarray(np.broadcast_to(X, batch + (4, 4)).reshape(-1, 4, 4))
+        ref_f = np.broadcast_to(ref, batch + (n,)).reshape(-1, n)
+        return Xf, ref_f, L[:, 0], L[:, 1], batch
 
-    def _lm(
-        self,
-        q: FloatArray,
-        R_t: FloatArray,
-        p_t: FloatArray,
-        lo: FloatArray,
-        hi: FloatArray,
-        clip: bool,
-        iters: int,
-        lam0: FloatArray,
-    ) -> tuple[FloatArray, NDArray[np.bool_]]:
-        """Levenberg-Marquardt on all rows of ``q (M, n)`` at once; returns (q, converged).
+    def _run(self, Xf: FloatArray, seeds: FloatArray, lo: FloatArray, hi: FloatArray,
+             want: int) -> tuple[FloatArray, NDArray[np.bool_]]:
+        """The compiled LM (``chain/lm.py``) from ``seeds (P, S, n)`` until ``want`` converged per
+        target: ``(q (P, S, n), ok (P, S))``; little damping from the near seed (usually close to
+        a solution), more from the spread-out ones."""
+        from robsim.robots.chain.lm import solve_batch
 
-        With ``clip`` every iterate is projected into the limits; without, joints only move by
-        2*pi-equivalents (the caller then drops solutions outside the limits). ``lam0 (M,)`` is
-        the initial damping of each row.
-        """
-        chain = self.chain
-        M, n = q.shape
-        q = self._project(q, lo, hi, clip)
-        R, p, _, J = chain._forward(q, jac=True)
-        assert J is not None
-        e = self._errors(R, p, R_t, p_t)
-        # least squares on (position m, w * orientation rad); w is a length that balances the two
-        sw = np.array([1.0, 1.0, 1.0, self.rotation_weight, self.rotation_weight, self.rotation_weight])
-        sw2 = sw * sw
-        cost = np.einsum("ij,ij,j->i", e, e, sw2)
-        lam = lam0.copy()
-        nu = np.full(M, 2.0)
-        done = np.zeros(M, dtype=bool)
-        tol_p2, tol_r2 = self.tol_position**2, self.tol_angle**2
+        P, S, n = seeds.shape
+        q = np.empty((P, S, n))
+        ok = np.empty((P, S), dtype=np.bool_)
+        solve_batch(np.ascontiguousarray(Xf), np.ascontiguousarray(seeds), np.ascontiguousarray(lo, dtype=np.float64),
+                    np.ascontiguousarray(hi, dtype=np.float64), *self._packed, self.rotation_weight,
+                    self.tol_position, self.tol_angle, self.max_iter, 1e-4, 0.1, int(want), q, ok)
+        return q, ok
 
-        def check(idx: NDArray[np.intp]) -> NDArray[np.bool_]:
-            ee = e[idx]
-            return (np.einsum("ij,ij->i", ee[:, :3], ee[:, :3]) <= tol_p2) & (
-                np.einsum("ij,ij->i", ee[:, 3:], ee[:, 3:]) <= tol_r2
-            )
-
-        def step(idx: NDArray[np.intp], la: FloatArray) -> tuple[FloatArray, FloatArray]:
-            Jw = J[idx] * sw[:, None]
-            JT = np.swapaxes(Jw, 1, 2)
-            g = np.einsum("mij,mj->mi", JT, e[idx] * sw)
-            H = JT @ Jw
-            H[:, range(n), range(n)] += la[:, None]
-            return np.linalg.solve(H, g[:, :, None])[:, :, 0], g
-
-        active = np.arange(M)
-        done[active] = check(active)
-        active = active[~done[active]]
-        snapshot = cost.copy()
-        for it in range(1, iters + 1):
-            if active.size == 0:
-                break
-            if it % 8 == 0:
-                # a seed that gained less than 10 % in 8 iterations creeps along a limit or into a
-                # local minimum; converging seeds gain orders of magnitude in that time
-                active = active[cost[active] < 0.9 * snapshot[active]]
-                snapshot[active] = cost[active]
-            la = lam[active]
-            dq, g = step(active, la)
-            qc = self._project(q[active] + dq, lo, hi, clip)
-            Rc, pc, _, Jc = chain._forward(qc, jac=True)
-            assert Jc is not None
-            ec = self._errors(Rc, pc, R_t[active], p_t[active])
-            cc = np.einsum("ij,ij,j->i", ec, ec, sw2)
-            better = cc < cost[active]
-            # Nielsen's damping update from the gain ratio (actual / predicted decrease)
-            pred = np.einsum("mi,mi->m", dq, la[:, None] * dq + g)
-            rho = (cost[active] - cc) / np.maximum(pred, 1e-300)
-            acc, rej = active[better], active[~better]
-            q[acc], e[acc], cost[acc], J[acc] = qc[better], ec[better], cc[better], Jc[better]
-            lam[acc] = np.maximum(lam[acc] * np.maximum(1.0 / 3.0, 1.0 - (2.0 * rho[better] - 1.0) ** 3), 1e-12)
-            nu[acc] = 2.0
-            lam[rej] *= nu[rej]
-            nu[rej] *= 2.0
-            done[acc] = check(acc)
-            keep = ~done[active] & (lam[active] < 1e8)
-            active = active[keep]
-        # one Gauss-Newton step more takes converged rows from ~tol to machine precision
-        idx = np.flatnonzero(done)
-        if idx.size:
-            dq, _ = step(idx, np.full(idx.size, 1e-12))
-            qc = self._project(q[idx] + dq, lo, hi, clip)
-            Rc, pc, _, _ = chain._forward(qc)
-            ec = self._errors(Rc, pc, R_t[idx], p_t[idx])
-            better = np.einsum("ij,ij,j->i", ec, ec, sw2) < cost[idx]
-            q[idx[better]] = qc[better]
-        return q, done
-
-    def _solve_flat(self, Xf: FloatArray, ref_f: FloatArray, lo: FloatArray, hi: FloatArray) -> FloatArray:
-        """:meth:`solve` on flat targets ``Xf (P, 4, 4)`` and references ``ref_f (P, n)``."""
-        n, P, S = self.dof, Xf.shape[0], self.n_seeds
-
-        # seeds: near (projected), then Halton points in the limits (one turn at most per joint)
+    def _seeds(self, ref_f: FloatArray, lo: FloatArray, hi: FloatArray) -> FloatArray:
+        """``(P, S, n)``: ``near`` first, then Halton points in the limits (one turn at most per joint)."""
+        P, S, n = ref_f.shape[0], self.n_seeds, self.dof
         s_lo = np.where(self.chain._is_rev, np.maximum(lo, -np.pi), np.maximum(lo, -1.0))
         s_hi = np.where(self.chain._is_rev, np.minimum(hi, np.pi), np.minimum(hi, 1.0))
         bad = s_lo > s_hi
@@ -295,26 +216,14 @@ class ChainKinematics:
         seeds[:, 0] = ref_f
         if S > 1:
             seeds[:, 1:] = s_lo + (s_hi - s_lo) * self._halton
-        R_t = np.repeat(Xf[:, :3, :3], S, axis=0)
-        p_t = np.repeat(Xf[:, :3, 3], S, axis=0)
-        # Free iteration (joints move by 2*pi-equivalents only) converges from far more seeds
-        # than projected iteration. Where it gave no solution inside the limits for the near seed,
-        # or none at all for a target, those seeds run again with every iterate projected into
-        # the limits.
-        q0 = seeds.reshape(P * S, n)
-        # little damping from near (usually close to a solution), more from the spread-out seeds
-        lam0_PS = np.full((P, S), 0.1)
-        lam0_PS[:, 0] = 1e-4
-        lam0 = lam0_PS.reshape(-1)
-        q, ok = self._lm(q0.copy(), R_t, p_t, lo, hi, False, self.max_iter, lam0)
-        ok &= np.all((q >= lo) & (q <= hi), axis=-1)
-        okPS = ok.reshape(P, S)
-        again = ~okPS & (~okPS.any(axis=1, keepdims=True) | (np.arange(S) == 0))
-        redo = np.flatnonzero(again.reshape(-1))
-        if redo.size:
-            q[redo], ok[redo] = self._lm(q0[redo], R_t[redo], p_t[redo], lo, hi, True, self.max_iter, lam0[redo])
-        q = self._nearest_equivalent(q.reshape(P, S, n), ref_f[:, None, :], lo, hi)
-        ok = ok.reshape(P, S)
+        return seeds
+
+    def _solve_flat(self, Xf: FloatArray, ref_f: FloatArray, lo: FloatArray, hi: FloatArray) -> FloatArray:
+        """:meth:`solve` on flat targets ``Xf (P, 4, 4)`` and references ``ref_f (P, n)``."""
+        P, n, S = Xf.shape[0], self.dof, self.n_seeds
+        seeds = self._seeds(ref_f, lo, hi)
+        q, ok = self._run(Xf, seeds, lo, hi, S)
+        q = self._nearest_equivalent(q, ref_f[:, None, :], lo, hi)
 
         # order: the near seed first, then by distance to near; drop duplicates of earlier rows
         dist = np.linalg.norm(q - ref_f[:, None, :], axis=-1)
@@ -359,25 +268,25 @@ class ChainKinematics:
             target to ``tol_position`` / ``tol_angle`` and lies inside the limits.
         """
         n = self.dof
-        X = as_poses(X_BF, "X_BF")
-        L = self._check_limits(limits)
-        lo, hi = L[:, 0], L[:, 1]
-        ref: FloatArray
-        if near is None:
-            ref = np.zeros(X.shape[:-2] + (n,))
-        else:
-            try:
-                ref = np.asarray(near, dtype=np.float64)
-            except (TypeError, ValueError) as exc:
-                raise InputError("near must be an array of joint values.") from exc
-            if ref.ndim == 0 or ref.shape[-1] != n or not np.all(np.isfinite(ref)):
-                raise InputError(f"near must be finite joint values of shape (..., {n}), got shape {ref.shape}.")
-        batch = np.broadcast_shapes(X.shape[:-2], ref.shape[:-1])
-        Xf = np.broadcast_to(X, batch + (4, 4)).reshape(-1, 4, 4)
-        ref_f = np.broadcast_to(ref, batch + (n,)).reshape(-1, n)
+        Xf, ref_f, lo, hi, batch = self._flat(X_BF, near, limits)
         out = np.empty((Xf.shape[0], self.n_branches, n))
         # blocks of about 4096 seeds keep the working arrays in cache (3x faster than one block)
         step = max(1, _BLOCK // self.n_seeds)
         for k in range(0, Xf.shape[0], step):
             out[k : k + step] = self._solve_flat(Xf[k : k + step], ref_f[k : k + step], lo, hi)
         return out.reshape(batch + (self.n_branches, n))
+
+    def solve_near(self, X_BF: ArrayLike, near: ArrayLike | None = None, limits: ArrayLike | None = None) -> FloatArray:
+        """One solution per target, the one reached from ``near`` (path following: the previous
+        point's joints), else from the first Halton seed that converges (multi-start).
+
+        Parameters and units as for :meth:`solve`. Returns ``q (..., n)``: each revolute joint
+        the 2*pi-equivalent nearest ``near`` inside the limits; NaN where no seed converged.
+        """
+        Xf, ref_f, lo, hi, batch = self._flat(X_BF, near, limits)
+        q, ok = self._run(Xf, self._seeds(ref_f, lo, hi), lo, hi, 1)
+        first = np.argmax(ok, axis=1)
+        out = q[np.arange(q.shape[0]), first]
+        out = self._nearest_equivalent(out, ref_f, lo, hi)
+        out[~ok.any(axis=1)] = np.nan
+        return out.reshape(batch + (self.dof,))
