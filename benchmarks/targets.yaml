@@ -63,3 +63,17 @@ bench_calibrate:
     {max: 10.0, unit: ms, issue: 8, what: "a 1,000-point best fit, median of 200 calls"}
   tcp_50_poses:
     {max: 10.0, unit: ms, issue: 8, what: "a 50-pose TCP calibration, median of 200 calls"}
+
+robots_ik:
+  closed_form_vs_builtin:
+    {min: 0.77, unit: x, issue: 15, what: "IK speed of the OPW closed form fitted to the ROS-I IRB 2400 xacro over the built-in abb_irb2400_10 (100,000 poses, 8 branches; 1/1.3)"}
+  near_seeded:
+    {min: 20000, unit: poses/s, issue: 15, what: "numeric IK of 5,000 poses seeded near the answer (path following), 6-axis chain with J6 20 mm off the wrist centre, one core"}
+  vs_peer_near:
+    {min: 2.0, unit: x, issue: 15, what: "numeric IK speed over roboticstoolbox's C++ ik_LM on the same poses and near seeds"}
+  success_minus_peer_near:
+    {min: 0.0, unit: "% points", issue: 15, what: "success rate (1e-9 m / 1e-9 rad, inside the limits) minus the peer's, near seeds"}
+  vs_peer_cold:
+    {min: 2.0, unit: x, issue: 15, what: "numeric IK speed over roboticstoolbox's C++ ik_LM on the same poses, cold (multi-start)"}
+  success_minus_peer_cold:
+    {min: 0.0, unit: "% points", issue: 15, what: "success rate minus the peer's, cold"}

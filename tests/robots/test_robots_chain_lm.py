@@ -59,3 +59,19 @@ def test_cold_multistart_and_an_unreachable_target(offset_irb2400: Robot) -> Non
     branches = r.ik(X[:20])
     found = np.isfinite(branches[..., 0]).sum(axis=1)
     assert found.min() >= 2 and found.max() <= 8
+
+
+def test_a_path_batch_follows_each_branch_in_its_row(offset_irb2400: Robot) -> None:
+    r = offset_irb2400
+    q0 = np.array([0.1, 0.3, 0.2, 0.3, 0.8, 0.2])
+    qs = q0 + np.linspace(0.0, 1.0, 120)[:, None] * np.array([0.5, 0.3, -0.2, 0.4, 0.3, 0.6])
+    X = r.fk(qs)[:, None].repeat(3, axis=1)  # (points, spins, 4, 4) as the planner asks
+    X[:, 1, :3, :3] = X[:, 1, :3, :3] @ np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    Q = r.ik(X)  # (120, 3, 8, 6)
+    ok = np.isfinite(Q[..., 0])
+    assert ok.sum(axis=-1).min() >= 2
+    Xr = np.broadcast_to(X[:, :, None], Q.shape[:3] + (4, 4))
+    assert np.abs(r.fk(Q[ok]) - Xr[ok]).max() < 1e-9
+    # the row of the path's own joints keeps them all along (a branch does not hop between rows)
+    row = np.argmin(np.nan_to_num(np.abs(Q[0, 0] - qs[0]).max(axis=-1), nan=np.inf))
+    np.testing.assert_allclose(Q[:, 0, row], qs, atol=1e-8)

@@ -32,6 +32,9 @@ from robsim.spatial import FloatArray, as_poses
 
 __all__ = ["ChainKinematics"]
 
+_CLOSE_M = 0.05  # targets this close (and within _CLOSE_RAD) follow the previous target's branches
+_CLOSE_RAD = 0.35
+
 
 def _primes(n: int) -> list[int]:
     out: list[int] = []
@@ -218,6 +221,21 @@ class ChainKinematics:
             seeds[:, 1:] = s_lo + (s_hi - s_lo) * self._halton
         return seeds
 
+    def _follow(self, Xf: FloatArray, ref: FloatArray, lo: FloatArray, hi: FloatArray,
+                batch: tuple[int, ...]) -> FloatArray:
+        """:meth:`solve` for many targets and one ``near``: the branches followed along the batch's
+        first axis (``chain/lm.py`` ``solve_path``), ``(P, n_branches, n)``."""
+        from robsim.robots.chain.lm import solve_path
+
+        stride = int(np.prod(batch[1:])) if len(batch) > 1 else 1
+        seeds = np.ascontiguousarray(self._seeds(ref[None], lo, hi)[0])
+        q = np.empty((Xf.shape[0], self.n_branches, self.dof))
+        count = np.zeros(Xf.shape[0], dtype=np.int64)
+        solve_path(Xf, seeds, stride, np.ascontiguousarray(lo, dtype=np.float64),
+                   np.ascontiguousarray(hi, dtype=np.float64), *self._packed, self.rotation_weight,
+                   self.tol_position, self.tol_angle, self.max_iter, _CLOSE_M, _CLOSE_RAD, q, count)
+        return self._nearest_equivalent(q, ref, lo, hi)
+
     def _solve_flat(self, Xf: FloatArray, ref_f: FloatArray, lo: FloatArray, hi: FloatArray) -> FloatArray:
         """:meth:`solve` on flat targets ``Xf (P, 4, 4)`` and references ``ref_f (P, n)``."""
         P, n, S = Xf.shape[0], self.dof, self.n_seeds
@@ -266,9 +284,18 @@ class ChainKinematics:
             distance to ``near``. Each revolute joint is the 2*pi-equivalent nearest ``near``
             inside the limits. Rows without a solution are NaN. Every solution reproduces the
             target to ``tol_position`` / ``tol_angle`` and lies inside the limits.
+
+            With one ``near`` for many targets (None or ``(n,)``: a path), the batch's first axis
+            is followed instead: a target within 5 cm and 0.35 rad of the one before it on that
+            axis starts from that one's branches, each keeping its row (a branch search where
+            none followed and at every 16th point, its new solutions in free rows);
+            row 0 of the first target is still the one reached from ``near``.
         """
         n = self.dof
         Xf, ref_f, lo, hi, batch = self._flat(X_BF, near, limits)
+        one_near = near is None or np.ndim(near) == 1
+        if one_near and Xf.shape[0] > 1:
+            return self._follow(Xf, ref_f[0], lo, hi, batch).reshape(batch + (self.n_branches, n))
         out = np.empty((Xf.shape[0], self.n_branches, n))
         # blocks of about 4096 seeds keep the working arrays in cache (3x faster than one block)
         step = max(1, _BLOCK // self.n_seeds)

@@ -6,6 +6,8 @@ from the previous moving link (``pre (n, 4, 4)``), the unit axis (``axis (n, 3)`
 is revolute; the fixed tail to the flange (``tail (4, 4)``). :func:`solve_batch` runs, per target,
 the seeds in order until ``want`` of them converged (``want = 1``: the first that converges, the
 path-following case; ``want = S``: every seed, for the branch search of ``ChainKinematics``).
+:func:`solve_path` follows the branches along a batch of path points (each from the previous
+point's branches, a full multi-start where a branch is lost).
 
 Cost and damping as in ``chain/ik.py``: error (position m, ``w`` x rotation vector rad), Nielsen's
 gain-ratio update, converged when both errors are within tolerance, then one Gauss-Newton step.
@@ -23,7 +25,7 @@ import numpy as np
 from robsim.robots.chain.serial import Chain
 from robsim.spatial import FloatArray
 
-__all__ = ["pack", "solve_batch"]
+__all__ = ["pack", "solve_batch", "solve_path"]
 
 
 def pack(chain: Chain) -> tuple[FloatArray, FloatArray, np.ndarray, FloatArray]:
@@ -294,3 +296,94 @@ def solve_batch(X, seeds, lo, hi, pre, axis, is_rev, tail, w, tol_p, tol_r, max_
                     found += 1
                     for i in range(n):
                         q_out[k, s, i] = q[i]
+
+
+@nb.njit(cache=True)
+def _distinct(q, rows, count, is_rev):  # pragma: no cover - compiled
+    """True when ``q`` differs (by more than 1e-6, revolute joints modulo 2*pi) from each of the
+    first ``count`` rows."""
+    two_pi = 2.0 * math.pi
+    for b in range(count):
+        if math.isnan(rows[b, 0]):
+            continue
+        d = 0.0
+        for i in range(q.shape[0]):
+            x = q[i] - rows[b, i]
+            if is_rev[i]:
+                x -= two_pi * round(x / two_pi)
+            d = max(d, abs(x))
+        if d < 1e-6:
+            return False
+    return True
+
+
+@nb.njit(cache=True)
+def _close(X, k, j, close_p, close_r):  # pragma: no cover - compiled
+    """Targets k and j within ``close_p`` m and (about) ``close_r`` rad of each other."""
+    dp = 0.0
+    for r in range(3):
+        dp += (X[k, r, 3] - X[j, r, 3]) ** 2
+    tr = 0.0
+    for r in range(3):
+        for c in range(3):
+            tr += X[k, r, c] * X[j, r, c]
+    return dp <= close_p * close_p and 0.5 * (tr - 1.0) >= math.cos(close_r)
+
+
+@nb.njit(cache=True)
+def solve_path(X, seeds, stride, lo, hi, pre, axis, is_rev, tail, w, tol_p, tol_r, max_iter, close_p, close_r,
+               q_out, count):  # pragma: no cover - compiled
+    """Branches along a path: target ``k`` starts from the branches of target ``k - stride`` when
+    the two are close, each branch keeping its row; a full multi-start from ``seeds (S, n)`` runs
+    where nothing followed and at every 16th point along the path, its new solutions filling free rows.
+    ``q_out (P, B, n)`` (NaN rows unused), ``count (P,)`` branches found."""
+    P, B, n = q_out.shape
+    S = seeds.shape[0]
+    Rt, pt, q = np.empty((3, 3)), np.empty(3), np.empty(n)
+    tol_p2, tol_r2 = tol_p * tol_p, tol_r * tol_r
+    M3, V3, E = np.empty((4, 3, 3)), np.empty(3), np.empty((2, 6))
+    J, Jc, Vn = np.empty((6, n)), np.empty((6, n)), np.empty((4, n))
+    ZO, HL = np.empty((2, n, 3)), np.zeros((2, n, n))
+    filled = np.zeros(B, dtype=np.bool_)
+    for k in range(P):
+        for r in range(3):
+            for c in range(3):
+                Rt[r, c] = X[k, r, c]
+            pt[r] = X[k, r, 3]
+        q_out[k] = np.nan
+        filled[:] = False
+        found = 0
+        j = k - stride
+        if j >= 0 and count[j] > 0 and _close(X, k, j, close_p, close_r):
+            for b in range(B):
+                if math.isnan(q_out[j, b, 0]):
+                    continue
+                q[:] = q_out[j, b]
+                ok = _solve_one(Rt, pt, q, lo, hi, pre, axis, is_rev, tail, w, tol_p2, tol_r2, max_iter, 1e-4,
+                                False, M3, V3, E, J, Jc, Vn, ZO, HL)
+                for i in range(n):
+                    ok = ok and lo[i] <= q[i] <= hi[i]
+                if ok and _distinct(q, q_out[k], B, is_rev):
+                    q_out[k, b] = q
+                    filled[b] = True
+                    found += 1
+        # a branch search where nothing followed, and every 16th point along the path (branches
+        # that come into reach); a lost branch alone left the limits or the reach
+        if found == 0 or (k // stride) % 16 == 0:
+            for clip in (False, True):
+                for s in range(S):
+                    if found >= B or (clip and found > 0):
+                        break
+                    q[:] = seeds[s]
+                    ok = _solve_one(Rt, pt, q, lo, hi, pre, axis, is_rev, tail, w, tol_p2, tol_r2, max_iter,
+                                    1e-4 if s == 0 else 0.1, clip, M3, V3, E, J, Jc, Vn, ZO, HL)
+                    for i in range(n):
+                        ok = ok and lo[i] <= q[i] <= hi[i]
+                    if ok and _distinct(q, q_out[k], B, is_rev):
+                        b = 0
+                        while filled[b]:
+                            b += 1
+                        q_out[k, b] = q
+                        filled[b] = True
+                        found += 1
+        count[k] = found
