@@ -93,3 +93,16 @@ def test_ur_structure_is_not_taken_for_opw() -> None:
     m = load_urdf(RI / "ur_description/urdf/ur.urdf.xacro", args={"ur_type": "ur5e", "name": "u"},
                   require_meshes=False)
     assert fit_opw(m.chain) is None  # J2 ∥ J3 ∥ J4: no spherical wrist
+
+
+def test_robots_show_prints_the_fitted_parameters() -> None:
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "robsim.cli", "robots", "show",
+                          str(DATA / "kr6_r700_sixx/urdf/kr6_r700_sixx.urdf")], capture_output=True, text=True,
+                         timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert "kind opw" in out.stdout
+    assert "a1 = 0.025, a2 = -0.035, b = 0, c1 = 0.4, c2 = 0.315, c3 = 0.365, c4 = 0.08" in out.stdout
+    assert "offsets deg [0.0, -90.0, 0.0, 0.0, 0.0, 0.0], signs [-1, 1, 1, -1, 1, -1]" in " ".join(out.stdout.split())
