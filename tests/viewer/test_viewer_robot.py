@@ -52,3 +52,29 @@ def test_the_viewer_imports_no_dynamics_and_has_no_cycle() -> None:
 
 def test_viewer_meets_the_structure_rules() -> None:
     assert breaches_in("src/robsim/viewer") == []
+
+
+def test_visuals_that_cannot_be_read_fall_back_to_the_collision_meshes(tmp_path) -> None:
+    """ROS-I robots ship COLLADA visuals, which trimesh reads only with pycollada (not a RobSim dependency):
+    the robot is then drawn with its collision meshes, not refused at the report."""
+    import shutil
+
+    from _paths import DATA
+
+    src = DATA / "kr6_r700_sixx"
+    shutil.copytree(src, tmp_path / "kr6_r700_sixx")
+    vis = tmp_path / "kr6_r700_sixx" / "meshes" / "visual"
+    for stl in vis.glob("*.stl"):
+        stl.with_suffix(".dae").write_text("<COLLADA><not really/></COLLADA>")
+    urdf = tmp_path / "kr6_r700_sixx" / "urdf" / "kr6_r700_sixx.urdf"
+    urdf.write_text(urdf.read_text().replace(".stl\"", ".dae\""))
+    r = robots.load(str(urdf))
+    bodies, _ = robot_bodies(r, max_faces=10**6)
+    from robsim.viewer.robot import _link_meshes
+
+    visual = _link_meshes(robots.load(str(src / "urdf" / "kr6_r700_sixx.urdf")).kin.urdf.visuals)
+    collision = _link_meshes(r.kin.urdf.collisions)
+    assert collision is not None and visual is not None and _link_meshes(r.kin.urdf.visuals) is None
+    n_faces = [len(F) for _, F in collision]
+    assert n_faces != [len(F) for _, F in visual]
+    assert [len(b.faces) for b in bodies[: len(n_faces)]] == n_faces  # every link drawn with its collision mesh

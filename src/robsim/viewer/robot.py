@@ -7,6 +7,8 @@ controller base at ``X_WC`` in the world.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from robsim.spatial import FloatArray, transl
@@ -68,22 +70,36 @@ def robot_bodies(robot, *, tool: tuple[np.ndarray, np.ndarray] | None = None, X_
 
 
 def _urdf_visuals(robot, links: int) -> list[tuple[FloatArray, np.ndarray]] | None:  # noqa: ANN001
-    """Each link's URDF visual shapes merged into one mesh in its link frame, or None when the
-    robot has no URDF or a link has no visual (then every link is generated, for one look)."""
+    """Each link's URDF visual shapes merged into one mesh in its link frame; its collision shapes when a
+    visual cannot be read here (COLLADA ``.dae`` files need pycollada, which RobSim does not ship); None
+    when the robot has no URDF or neither set loads for every link (then every link is generated, for one
+    look)."""
+    model = getattr(getattr(robot, "kin", None), "urdf", None)
+    for shapes in (getattr(model, "visuals", None), getattr(model, "collisions", None)):
+        if shapes is not None and len(shapes) == links and all(shapes):
+            meshes = _link_meshes(shapes)
+            if meshes is not None:
+                return meshes
+    return None
+
+
+def _link_meshes(links: list[list[Any]]) -> list[tuple[FloatArray, np.ndarray]] | None:
+    """Each link's shapes (URDF ``Geometry``) as one mesh in the link frame, or None if one cannot be read."""
     import trimesh
 
-    model = getattr(getattr(robot, "kin", None), "urdf", None)
-    visuals = getattr(model, "visuals", None)
-    if visuals is None or len(visuals) != links or not all(visuals):
-        return None
     out = []
-    for shapes in visuals:
+    for shapes in links:
         parts = []
         for g in shapes:
             if g.kind == "mesh":
                 if g.filename is None or not g.filename.is_file():
                     return None
-                m = trimesh.load(str(g.filename), force="mesh")
+                try:
+                    m = trimesh.load(str(g.filename), force="mesh")
+                except (ImportError, ValueError, OSError, KeyError, IndexError):  # a format this install cannot read
+                    return None
+                if not isinstance(m, trimesh.Trimesh) or len(m.faces) == 0:
+                    return None
                 m.apply_scale(np.asarray(g.scale, dtype=np.float64))
             elif g.kind == "box":
                 m = trimesh.creation.box(extents=g.size)
