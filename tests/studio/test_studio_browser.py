@@ -32,6 +32,11 @@ STUDIO = DATA / "studio"
 PART = DATA / "nist" / "nist_ctc_01_asme1_rd.stp"
 
 
+# the tests share one studio and one page, and build on each other's edits (a path added, then its points
+# hovered): one xdist worker runs them all, in file order
+pytestmark = pytest.mark.xdist_group("studio_browser")
+
+
 @pytest.fixture(scope="module")
 def studio(tmp_path_factory: pytest.TempPathFactory) -> Any:
     d = tmp_path_factory.mktemp("studio_browser")

@@ -22,6 +22,10 @@ STUDIO = DATA / "studio"
 PART = DATA / "nist" / "nist_ctc_01_asme1_rd.stp"
 
 
+# the tests share one session (loading the cell is the slow part): one xdist worker runs them all
+pytestmark = pytest.mark.xdist_group("studio_session")
+
+
 @pytest.fixture(scope="module")
 def cell_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
     d = tmp_path_factory.mktemp("studio")
@@ -117,8 +121,8 @@ def test_apply_and_program(session: Session) -> None:
     from robsim import post
 
     before = session.text
-    session.apply({"paths[1].spin_range": [-90, 90], "work_object.user_frame.xyz": [1120, 0, 300]})
-    assert session.cell.spec.paths[1].spin_range == (-90.0, 90.0)
+    session.apply({"paths[0].spin_range": [-90, 90], "work_object.user_frame.xyz": [1120, 0, 300]})
+    assert session.cell.spec.paths[0].spin_range == (-90.0, 90.0)
     assert "user_frame: {xyz: [1120, 0, 300]}" in session.text
     assert session.undo() and session.text == before  # one suggestion, one undo step
     with pytest.raises(InputError, match="not a key the studio applies"):
