@@ -222,6 +222,28 @@ def _request(studio: Any, path: str, body: Any = None, headers: dict[str, str] |
         return exc.code, json.loads(exc.read())
 
 
+def _stalled_client_is_dropped(studio: Any) -> None:
+    """A client that announces a body and never sends it is cut off at the handler's deadline."""
+    import socket
+    import time
+
+    from robsim.studio import server
+
+    old = server._Handler.timeout
+    assert old == server.REQUEST_SECONDS and 0 < old <= 60  # every connection has a deadline by default
+    server._Handler.timeout = 0.5  # the same mechanism, shorter, so the test does not wait 30 s
+    try:
+        with socket.create_connection(("127.0.0.1", studio.port), timeout=10) as c:
+            c.sendall(f"POST /api/undo HTTP/1.1\r\nHost: 127.0.0.1:{studio.port}\r\nContent-Type: application/json"
+                      "\r\nContent-Length: 100\r\n\r\n{".encode())
+            t0 = time.monotonic()
+            assert c.recv(4096) == b""  # the server closed the connection without an answer
+            assert time.monotonic() - t0 < 5.0
+    finally:
+        server._Handler.timeout = old
+    assert _request(studio, "/api/face?id=67")[0] == 200  # and still serves
+
+
 def test_server_refusals_and_escaping(page: Any, studio: Any) -> None:
     assert _request(studio, "/api/face?id=67")[1]["area_mm2"] == pytest.approx(7014.805771)
     assert _request(studio, "/api/face?id=9999") == (400, {"error": "face 9999 is not a face of the workpiece (it has "
@@ -236,6 +258,7 @@ def test_server_refusals_and_escaping(page: Any, studio: Any) -> None:
         assert "connect-src 'self'" in r.headers["Content-Security-Policy"]
     with pytest.raises(InputError, match="--allow-remote"):
         serve(studio.session, "0.0.0.0", 0)
+    _stalled_client_is_dropped(studio)
 
     # a hostile path name reaches the page as text only
     name = '<img src=x onerror="window.pwned=1">'

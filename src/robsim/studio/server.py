@@ -37,10 +37,13 @@ from urllib.parse import parse_qs, urlsplit
 from robsim.errors import InputError
 from robsim.studio.session import PATH_PARAMS, Session
 
-__all__ = ["StudioServer", "serve", "MAX_BODY"]
+__all__ = ["StudioServer", "serve", "MAX_BODY", "REQUEST_SECONDS"]
 
 MAX_BODY = 65536
 """Largest request body read, bytes."""
+REQUEST_SECONDS = 30.0
+"""Socket deadline of one connection: a client that stops sending its request (or its announced body)
+for this long is dropped, so it cannot hold a server thread forever."""
 
 
 class _NoRoute(Exception):
@@ -182,6 +185,7 @@ class StudioServer:
 class _Handler(BaseHTTPRequestHandler):
     studio: StudioServer
     server_version = "RobSimStudio"
+    timeout = REQUEST_SECONDS  # StreamRequestHandler sets it on the socket: every read has a deadline
 
     def log_message(self, format: str, *args: Any) -> None:  # noqa: A002 - the base class's name
         """Quiet: the studio prints only its address and warnings."""
