@@ -41,8 +41,11 @@ def describe(wp: Workpiece) -> dict[str, list[dict[str, Any]]]:
       ``loops`` (``[face id, loop index]`` pairs; index 0 is that face's outer loop), ``free`` (bounds
       no face), ``seam``, ``closed``, ``part``.
     """
-    V, T = wp.mesh()
-    fid = wp.mesh_face_ids()
+    if all(f.handle is not None for f in wp.faces):  # the kernel gives centroids and normals: no mesh needed
+        V, T, fid = np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), np.zeros(0, dtype=np.int64)
+    else:
+        V, T = wp.mesh()
+        fid = wp.mesh_face_ids()
     membership: dict[int, list[list[int]]] = {e.id: [] for e in wp.edges}
     for f in wp.faces:
         for k, loop in enumerate(f.loops):
